@@ -24,6 +24,7 @@
 //!     targets: vec![Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(0.4, 0.0))],
 //!     obstacles: vec![],
 //!     fleet: None,
+//!     altitudes: Default::default(),
 //! };
 //! let coverage = Coverage::new(&scenario);
 //! // 1.5 m in front, looking back at it (heading −90°).
@@ -35,7 +36,8 @@
 //! ```
 
 use crate::geometry::{
-    angle_between, normalize_signed, orient, point_segment_distance, polar, Segment, Side,
+    angle_between, normalize_signed, orient, point_segment_distance, polar, winding_number,
+    Segment, Side,
 };
 use crate::model::Scenario;
 use crate::spatial::SegmentGrid;
@@ -109,6 +111,17 @@ pub enum Failure {
         /// How far (radians) the feature sticks out of the sector.
         excess: f64,
     },
+    /// 3D: the camera is higher (or lower) than the largest elevation allowed, seen from the
+    /// target's centre.
+    Elevation {
+        /// Elevation of the camera seen from the centre, radians (negative below).
+        angle: f64,
+    },
+    /// 3D: the tilt is outside the gimbal's limits.
+    Tilt {
+        /// The pose's tilt, radians.
+        tilt: f64,
+    },
     /// A sightline is blocked.
     Occluded {
         /// The first occluder found (lowest index, targets before obstacles).
@@ -123,13 +136,15 @@ impl Failure {
     }
 
     /// Short name of the condition: `inside obstacle`, `range`, `facing`, `angle of view`,
-    /// `occluded`.
+    /// `elevation`, `gimbal`, `occluded`.
     pub fn condition(&self) -> &'static str {
         match self {
             Failure::InsideObstacle { .. } => "inside obstacle",
             Failure::TooFar { .. } | Failure::TooClose { .. } => "range",
             Failure::Facing { .. } => "facing",
             Failure::TooWide { .. } | Failure::OutsideView { .. } => "angle of view",
+            Failure::Elevation { .. } => "elevation",
+            Failure::Tilt { .. } => "gimbal",
             Failure::Occluded { .. } => "occluded",
         }
     }
@@ -167,6 +182,20 @@ impl fmt::Display for DescribedFailure<'_> {
                 f,
                 "angle of view: {:.2}° outside the camera's view",
                 excess.to_degrees()
+            ),
+            Failure::Elevation { angle } => write!(
+                f,
+                "elevation: seen {:.1}° {} its centre, at most {}°",
+                angle.abs().to_degrees(),
+                if angle >= 0.0 { "above" } else { "below" },
+                cam.max_elevation.to_degrees()
+            ),
+            Failure::Tilt { tilt } => write!(
+                f,
+                "gimbal: tilt {:.1}° outside [{}°, {}°]",
+                tilt.to_degrees(),
+                cam.tilt_min.to_degrees(),
+                cam.tilt_max.to_degrees()
             ),
             Failure::Occluded { by } => match by {
                 Occluder::Target(i) => write!(f, "occluded by target {}", s.targets[i].id),
@@ -449,25 +478,6 @@ fn collinear_overlap_on_axis(s: &Segment, t: &Segment, x_axis: bool) -> Option<(
     let (t0, t1) = (key(t.a).min(key(t.b)), key(t.a).max(key(t.b)));
     let (lo, hi) = (s0.max(t0), s1.min(t1));
     (lo <= hi).then_some((lo, hi))
-}
-
-/// Winding number of the closed polygon `pts` around `p` (Sunday's algorithm with exact
-/// orientation signs). Zero means outside; a point on the boundary may go either way, which
-/// does not matter here: an edge through the camera blocks every sightline anyway.
-fn winding_number(pts: &[DVec2], p: DVec2) -> i32 {
-    let n = pts.len();
-    let mut wn = 0;
-    for i in 0..n {
-        let (u, v) = (pts[i], pts[(i + 1) % n]);
-        if u.y <= p.y {
-            if v.y > p.y && orient(u, v, p) == Side::Left {
-                wn += 1;
-            }
-        } else if v.y <= p.y && orient(u, v, p) == Side::Right {
-            wn -= 1;
-        }
-    }
-    wn
 }
 
 #[cfg(test)]

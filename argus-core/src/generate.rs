@@ -145,6 +145,7 @@ pub fn generate(o: &GenerateOptions) -> Result<ScenarioFile, GenerateError> {
             id: format!("w{}", k + 1),
             points: vec![a, b],
             closed: false,
+            height: None,
         });
     }
     let mut targets = Vec::with_capacity(o.targets);
@@ -164,20 +165,18 @@ pub fn generate(o: &GenerateOptions) -> Result<ScenarioFile, GenerateError> {
             b,
             facing: None,
             feature_width: None,
+            height: None,
+            base: None,
         });
     }
     Ok(ScenarioFile {
         format: SCENARIO_FORMAT.to_string(),
         name: Some(format!("random-n{}-s{}", o.targets, o.seed)),
-        camera: CameraSpec {
-            aov_deg: o.aov_deg,
-            r_min: 0.0,
-            r_max: o.r_max,
-            max_view_angle_deg: 90.0,
-        },
+        camera: CameraSpec::new(o.aov_deg, o.r_max),
         targets,
         obstacles,
         fleet: None,
+        altitudes: None,
     })
 }
 

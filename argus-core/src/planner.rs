@@ -112,6 +112,7 @@ pub enum PlanError {
 ///     ],
 ///     obstacles: vec![],
 ///     fleet: None,
+///     altitudes: Default::default(),
 /// };
 /// let p = plan(&scenario, &PlanOptions::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);
@@ -241,8 +242,9 @@ pub fn select(
             let c = &configurations[distinct[s]];
             PlannedCamera {
                 id: format!("c{}", k + 1),
-                position: c.position.to_array(),
+                position: c.position.to_array().into(),
                 heading_deg: c.heading_deg,
+                tilt_deg: None,
                 covers: c
                     .covers
                     .iter()

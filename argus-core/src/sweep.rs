@@ -70,6 +70,7 @@ impl std::str::FromStr for HeadingRule {
 ///     ],
 ///     obstacles: vec![],
 ///     fleet: None,
+///     altitudes: Default::default(),
 /// };
 /// let configs = sweep(&Coverage::new(&s), DVec2::new(0.0, 3.0));
 /// assert_eq!(configs.len(), 1);
@@ -123,6 +124,57 @@ pub fn sweep_with(coverage: &Coverage<'_>, p: DVec2, rule: HeadingRule) -> Vec<C
             (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
         })
         .collect();
+    // Reused across cliques: the members of the current one, and the optimiser's scratch.
+    let mut members: Vec<Visible> = Vec::with_capacity(visible.len());
+    let mut scratch: Vec<f64> = Vec::with_capacity(visible.len());
+    arc_cliques(&arcs, |active, centre, half| {
+        members.clear();
+        members.extend(
+            visible
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| active[*j])
+                .map(|(_, v)| *v),
+        );
+        let offset = optimal_offset(&members, centre, half, rule, &mut scratch);
+        let before = out.len();
+        push_configuration(
+            coverage,
+            p,
+            centre + offset,
+            members.iter().copied(),
+            &mut out,
+        );
+        // An optimised heading at the very edge of the arc may lose a member to rounding:
+        // then the middle of the arc, which holds them all, is used.
+        if offset != 0.0 && out.len() > before && out[before].covers.len() < members.len() {
+            out.truncate(before);
+            push_configuration(coverage, p, centre, members.iter().copied(), &mut out);
+        }
+    });
+    keep_maximal(out)
+}
+
+/// The maximal cliques of closed circular arcs, each given as `(start, length)` with the start
+/// in `[0, 2π)`: `visit(active, centre, half)` is called once per clique, in sweep order, with
+/// the arcs that belong to it and the common arc `centre ± half`. (Over 180°, a clique can be
+/// contained in another one found elsewhere on the circle; callers that need it drop those.)
+///
+/// ```
+/// use argus_core::sweep::arc_cliques;
+/// // Two overlapping arcs and a separate one.
+/// let arcs = [(0.0, 1.0), (0.5, 1.0), (3.0, 0.2)];
+/// let mut cliques = Vec::new();
+/// arc_cliques(&arcs, |active, centre, half| cliques.push((active.to_vec(), centre, half)));
+/// assert_eq!(cliques.len(), 2);
+/// assert_eq!(cliques[0].0, vec![true, true, false]);
+/// assert!((cliques[0].1 - 0.75).abs() < 1e-12 && (cliques[0].2 - 0.25).abs() < 1e-12);
+/// assert_eq!(cliques[1].0, vec![false, false, true]);
+/// ```
+pub fn arc_cliques(arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)) {
+    if arcs.is_empty() {
+        return;
+    }
     // Events: (angle, 0 = start / 1 = end, arc).
     let mut events: Vec<(f64, u8, usize)> = Vec::with_capacity(arcs.len() * 2);
     for (i, &(lo, len)) in arcs.iter().enumerate() {
@@ -134,10 +186,6 @@ pub fn sweep_with(coverage: &Coverage<'_>, p: DVec2, rule: HeadingRule) -> Vec<C
     let mut active: Vec<bool> = (0..arcs.len()).map(wraps).collect();
     let last_end = events.iter().rposition(|e| e.1 == 1).unwrap_or(0);
     let mut started = events[last_end + 1..].iter().any(|e| e.1 == 0);
-
-    // Reused across cliques: the members of the current one, and the optimiser's scratch.
-    let mut members: Vec<Visible> = Vec::with_capacity(visible.len());
-    let mut scratch: Vec<f64> = Vec::with_capacity(visible.len());
     for &(angle, kind, i) in &events {
         if kind == 0 {
             active[i] = true;
@@ -161,35 +209,11 @@ pub fn sweep_with(coverage: &Coverage<'_>, p: DVec2, rule: HeadingRule) -> Vec<C
                     fwd = fwd.min(len - b);
                 }
             }
-            let centre = angle + (fwd - back) * 0.5;
-            members.clear();
-            members.extend(
-                visible
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, _)| active[*j])
-                    .map(|(_, v)| *v),
-            );
-            let offset = optimal_offset(&members, centre, (fwd + back) * 0.5, rule, &mut scratch);
-            let before = out.len();
-            push_configuration(
-                coverage,
-                p,
-                centre + offset,
-                members.iter().copied(),
-                &mut out,
-            );
-            // An optimised heading at the very edge of the arc may lose a member to rounding:
-            // then the middle of the arc, which holds them all, is used.
-            if offset != 0.0 && out.len() > before && out[before].covers.len() < members.len() {
-                out.truncate(before);
-                push_configuration(coverage, p, centre, members.iter().copied(), &mut out);
-            }
+            visit(&active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
             started = false;
         }
         active[i] = false;
     }
-    keep_maximal(out)
 }
 
 /// Drop configurations whose cover set is contained in another's (wider than 180°, a clique of
@@ -326,6 +350,7 @@ mod tests {
                 .collect(),
             obstacles: vec![],
             fleet: None,
+            altitudes: Default::default(),
         }
     }
 

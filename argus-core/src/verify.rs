@@ -4,7 +4,6 @@
 use crate::coverage::{CameraPose, Coverage, Failure};
 use crate::file::Plan;
 use crate::model::Scenario;
-use glam::DVec2;
 use std::fmt::Write as _;
 
 /// What the plan does for one target.
@@ -141,7 +140,7 @@ impl Verification {
 
 /// The pose of a planned camera, exactly as every checker reads it.
 pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
-    CameraPose::from_degrees(DVec2::from(camera.position), camera.heading_deg)
+    CameraPose::from_degrees(camera.position.xy(), camera.heading_deg)
 }
 
 /// Check `plan` against `scenario`. Ids in the plan must exist in the scenario
@@ -156,6 +155,7 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::new(0.4, 0.0))],
 ///     obstacles: vec![],
 ///     fleet: None,
+///     altitudes: Default::default(),
 /// };
 /// let mut p = plan(&s, &PlanOptions::default()).unwrap();
 /// assert!(verify(&s, &p).passed());
@@ -165,11 +165,21 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
     let coverage = Coverage::new(scenario);
     let poses: Vec<CameraPose> = plan.cameras.iter().map(pose_of).collect();
+    verify_with(scenario, plan, |c, t| coverage.check(&poses[c], t))
+}
+
+/// Check `plan` against `scenario` with any predicate: `check(camera, target)` (indices into
+/// `plan.cameras` and `scenario.targets`). The 3D checker uses it with its own predicate.
+pub fn verify_with(
+    scenario: &Scenario,
+    plan: &Plan,
+    check: impl Fn(usize, usize) -> Result<(), Failure>,
+) -> Verification {
     let mut false_claims = Vec::new();
     for (c, cam) in plan.cameras.iter().enumerate() {
         for id in &cam.covers {
             if let Some(t) = scenario.target_index(id) {
-                if let Err(failure) = coverage.check(&poses[c], t) {
+                if let Err(failure) = check(c, t) {
                     false_claims.push(FalseClaim {
                         camera: c,
                         target: t,
@@ -182,7 +192,7 @@ pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
     let targets = (0..scenario.targets.len())
         .map(|t| {
             let results: Vec<Result<(), Failure>> =
-                poses.iter().map(|p| coverage.check(p, t)).collect();
+                (0..plan.cameras.len()).map(|c| check(c, t)).collect();
             if let Some(camera) = results.iter().position(|r| r.is_ok()) {
                 return TargetStatus::Covered { camera };
             }
@@ -194,13 +204,15 @@ pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
             }
             let claimant = plan.cameras.iter().position(|c| c.covers.contains(id));
             let m = scenario.targets[t].midpoint();
-            let nearest = poses
+            let nearest = plan
+                .cameras
                 .iter()
                 .enumerate()
                 .min_by(|a, b| {
                     a.1.position
+                        .xy()
                         .distance(m)
-                        .total_cmp(&b.1.position.distance(m))
+                        .total_cmp(&b.1.position.xy().distance(m))
                 })
                 .map(|(i, _)| i);
             let camera = claimant.or(nearest);

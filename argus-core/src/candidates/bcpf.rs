@@ -2,7 +2,7 @@
 
 use super::{Candidate, CandidateGenerator};
 use crate::bcpf::Bcpf;
-use crate::model::Scenario;
+use crate::model::{Camera, Scenario, Target};
 use glam::DVec2;
 use rayon::prelude::*;
 
@@ -30,6 +30,7 @@ use rayon::prelude::*;
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
 ///     obstacles: vec![],
 ///     fleet: None,
+///     altitudes: Default::default(),
 /// };
 /// let c = BcpfSampling::default().candidates(&s);
 /// assert!(c.len() > 30);
@@ -58,8 +59,13 @@ impl BcpfSampling {
 
     /// Candidates for one target, in a fixed order.
     pub fn for_target(&self, scenario: &Scenario, t: usize) -> Vec<DVec2> {
-        let cam = &scenario.camera;
-        let field = Bcpf::new(&scenario.targets[t], cam);
+        self.sample(&scenario.targets[t], &scenario.camera)
+    }
+
+    /// Candidates on the BCPF of `target` seen with `cam`, in a fixed order. The 3D planner
+    /// calls this with the ranges of one altitude.
+    pub fn sample(&self, target: &Target, cam: &Camera) -> Vec<DVec2> {
+        let field = Bcpf::new(target, cam);
         let Ok((lo, hi)) = field.axis_interval() else {
             return Vec::new();
         };

@@ -17,6 +17,7 @@ use glam::DVec2;
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
 ///     obstacles: vec![],
 ///     fleet: None,
+///     altitudes: Default::default(),
 /// };
 /// // The box [-10, 11] × [-10, 10] at 5 m: 5 × 5 points.
 /// assert_eq!(GridSampling { eps: 5.0 }.candidates(&s).len(), 25);

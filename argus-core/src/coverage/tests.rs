@@ -16,6 +16,7 @@ fn wall(id: &str, pts: &[(f64, f64)], closed: bool) -> Obstacle {
         id: id.into(),
         points: pts.iter().map(|&(x, y)| v(x, y)).collect(),
         closed,
+        height: None,
     }
 }
 
@@ -26,6 +27,7 @@ fn scene(camera: Camera, targets: Vec<Target>, obstacles: Vec<Obstacle>) -> Scen
         targets,
         obstacles,
         fleet: None,
+        altitudes: Default::default(),
     }
 }
 
@@ -446,6 +448,7 @@ fn predicate_agrees_with_dense_sightlines_on_random_scenes() {
             } else {
                 rng.random_range(0.3..1.5)
             },
+            ..Camera::new_deg(aov_deg, 1.0)
         };
         let (a, b) = random_segment(&mut rng, 0.3, 3.0, 10.0);
         let mut target = Target::facing_left("t0", a, b);
@@ -465,6 +468,7 @@ fn predicate_agrees_with_dense_sightlines_on_random_scenes() {
                     id: format!("o{k}"),
                     points: vec![c, d],
                     closed: false,
+                    height: None,
                 });
             }
         }
@@ -602,6 +606,7 @@ fn predicate_agrees_with_exact_sightlines_on_integer_grids() {
                 id: format!("o{k}"),
                 points: vec![c, d],
                 closed: false,
+                height: None,
             });
         }
         let mut camera = Camera::new_deg(360.0, 100.0);

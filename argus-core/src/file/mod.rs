@@ -11,9 +11,9 @@ mod scenario_file;
 mod validate;
 
 pub use error::{InputError, Problem};
-pub use plan_file::{Plan, PlannedCamera, Route, Stats, Uncoverable, PLAN_FORMAT};
+pub use plan_file::{Plan, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT};
 pub use scenario_file::{
-    scenario_schema, CameraSpec, FleetSpec, ObstacleSpec, ScenarioFile, TargetSpec,
+    scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, ScenarioFile, TargetSpec,
     FLEET_OBJECTIVES, SCENARIO_FORMAT,
 };
 pub use validate::{check_plan, validate_scenario};

@@ -52,10 +52,13 @@ pub struct Route {
 pub struct PlannedCamera {
     /// `c1`, `c2`, … in the order the greedy selection chose them.
     pub id: String,
-    /// `[x, y]`, metres.
-    pub position: [f64; 2],
-    /// Viewing direction, degrees counter-clockwise from +x, in (−180, 180].
+    /// `[x, y]` in 2D plans, `[x, y, z]` in 3D plans, metres.
+    pub position: Position,
+    /// Viewing direction (pan), degrees counter-clockwise from +x, in (−180, 180].
     pub heading_deg: f64,
+    /// 3D plans: gimbal tilt, degrees; 0 is horizontal, negative looks down.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt_deg: Option<f64>,
     /// Ids of the targets this camera fully covers.
     pub covers: Vec<String>,
 }
@@ -82,4 +85,73 @@ pub struct Stats {
     /// are reproducible byte for byte.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seconds: Option<f64>,
+}
+
+/// A camera position: `[x, y]` (2D) or `[x, y, z]` (3D) on disk.
+///
+/// ```
+/// use argus_core::file::Position;
+/// let p: Position = serde_json::from_str("[1.0, 2.0, 3.5]").unwrap();
+/// assert_eq!((p.xy, p.z), ([1.0, 2.0], Some(3.5)));
+/// assert_eq!(serde_json::to_string(&Position::from([1.0, 2.0])).unwrap(), "[1.0,2.0]");
+/// assert!(serde_json::from_str::<Position>("[1.0]").is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Position {
+    /// East and north, metres.
+    pub xy: [f64; 2],
+    /// Altitude, metres; `None` in 2D plans.
+    pub z: Option<f64>,
+}
+
+impl Position {
+    /// The horizontal position.
+    pub fn xy(&self) -> glam::DVec2 {
+        glam::DVec2::from(self.xy)
+    }
+
+    /// The position in 3D, `z` defaulting to `altitude`.
+    pub fn with_altitude(&self, altitude: f64) -> glam::DVec3 {
+        glam::DVec3::new(self.xy[0], self.xy[1], self.z.unwrap_or(altitude))
+    }
+
+    /// Every coordinate, 2 or 3 of them.
+    pub fn coordinates(&self) -> impl Iterator<Item = f64> {
+        self.xy.into_iter().chain(self.z)
+    }
+}
+
+impl From<[f64; 2]> for Position {
+    fn from(xy: [f64; 2]) -> Self {
+        Position { xy, z: None }
+    }
+}
+
+impl From<[f64; 3]> for Position {
+    fn from(p: [f64; 3]) -> Self {
+        Position {
+            xy: [p[0], p[1]],
+            z: Some(p[2]),
+        }
+    }
+}
+
+impl Serialize for Position {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.coordinates())
+    }
+}
+
+impl<'de> Deserialize<'de> for Position {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        match v[..] {
+            [x, y] => Ok(Position::from([x, y])),
+            [x, y, z] => Ok(Position::from([x, y, z])),
+            _ => Err(serde::de::Error::invalid_length(
+                v.len(),
+                &"[x, y] or [x, y, z]",
+            )),
+        }
+    }
 }

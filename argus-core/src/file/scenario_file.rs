@@ -28,6 +28,25 @@ pub struct ScenarioFile {
     /// A fixed fleet to route over the planned cameras (`argus plan --drones` also sets one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fleet: Option<FleetSpec>,
+    /// 3D: the flying altitudes to consider (default 2 m to 20 m every 2 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitudes: Option<AltitudesSpec>,
+}
+
+/// The flying altitudes of a 3D scenario: `min, min + step, …` up to `max`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AltitudesSpec {
+    /// Lowest altitude, metres (≥ 0).
+    pub min: f64,
+    /// Highest altitude, metres (≥ min).
+    pub max: f64,
+    /// Spacing, metres (> 0; at most 1000 altitudes).
+    pub step: f64,
+    /// Among configurations covering the same targets, keep the one nearest this altitude
+    /// (default: the lowest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preferred_altitude: Option<f64>,
 }
 
 /// The routing names of [`FleetSpec::objective`].
@@ -107,6 +126,37 @@ pub struct CameraSpec {
     /// the camera, degrees, in (0, 90] (default 90).
     #[serde(default = "default_max_view_angle")]
     pub max_view_angle_deg: f64,
+    /// 3D: vertical angle of view θ_v, degrees, in (0, 180) (default: a 4:3 sensor's,
+    /// 2·atan(¾·tan(aov/2))).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertical_aov_deg: Option<f64>,
+    /// 3D: lowest gimbal tilt, degrees in [−90, 90]; 0 is horizontal, negative looks down
+    /// (default −90).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt_min_deg: Option<f64>,
+    /// 3D: highest gimbal tilt, degrees in [tilt_min_deg, 90] (default 30).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt_max_deg: Option<f64>,
+    /// 3D: the largest elevation of the camera above (or below) a target's centre, seen from
+    /// that centre, at which its front still counts as seen; degrees in (0, 90] (default 60).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_elevation_deg: Option<f64>,
+}
+
+impl CameraSpec {
+    /// A camera section with the given angle of view and range, everything else default.
+    pub fn new(aov_deg: f64, r_max: f64) -> Self {
+        CameraSpec {
+            aov_deg,
+            r_min: 0.0,
+            r_max,
+            max_view_angle_deg: default_max_view_angle(),
+            vertical_aov_deg: None,
+            tilt_min_deg: None,
+            tilt_max_deg: None,
+            max_elevation_deg: None,
+        }
+    }
 }
 
 fn default_max_view_angle() -> f64 {
@@ -131,6 +181,13 @@ pub struct TargetSpec {
     /// segment still occludes other targets. Default: the whole segment.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub feature_width: Option<f64>,
+    /// 3D: the target is the vertical rectangle over `a → b` of this height, metres (> 0).
+    /// In a 3D scenario every target needs one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// 3D: height of the rectangle's lower edge above the ground, metres (≥ 0, default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<f64>,
 }
 
 /// An obstacle polyline.
@@ -144,6 +201,10 @@ pub struct ObstacleSpec {
     /// Whether the last vertex joins the first, enclosing a solid region (default false).
     #[serde(default)]
     pub closed: bool,
+    /// 3D: height of the walls above the ground, metres (> 0); a closed obstacle is then a
+    /// solid prism with a roof. Default: unbounded, blocking at every altitude.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
 }
 
 /// The JSON Schema of scenario files, as committed in `docs/scenario.schema.json`.

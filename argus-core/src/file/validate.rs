@@ -2,7 +2,7 @@
 
 use super::{Plan, Problem, ScenarioFile};
 use crate::geometry::segment::segments_meet_other_than_shared_end;
-use crate::model::{Camera, Fleet, Obstacle, Scenario, Target};
+use crate::model::{Altitudes, Camera, Fleet, Obstacle, Scenario, Target};
 use glam::DVec2;
 use std::collections::{HashMap, HashSet};
 
@@ -67,6 +67,8 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
             format!("is {}, expected a value in (0, 90]", c.max_view_angle_deg),
         );
     }
+
+    let gimbal = validate_gimbal(c, &mut p);
 
     let mut ids: HashMap<String, String> = HashMap::new();
     let mut check_id = |p: &mut Problems, path: String, id: &str| {
@@ -142,6 +144,27 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
                 continue;
             }
         }
+        if let Some(h) = t.height {
+            if p.finite(&format!("{path}.height"), h) && h <= 0.0 {
+                p.add(
+                    format!("{path}.height"),
+                    format!("is {h}, must be positive"),
+                );
+            }
+        }
+        if let Some(base) = t.base {
+            if t.height.is_none() {
+                p.add(
+                    format!("{path}.base"),
+                    "is given without a height; a base needs a height",
+                );
+            } else if p.finite(&format!("{path}.base"), base) && base < 0.0 {
+                p.add(
+                    format!("{path}.base"),
+                    format!("is {base}, must not be negative"),
+                );
+            }
+        }
         targets.push((
             i,
             Target {
@@ -150,6 +173,8 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
                 b,
                 pose,
                 feature_width: t.feature_width,
+                height: t.height,
+                base: t.base.unwrap_or(0.0),
             },
         ));
     }
@@ -187,14 +212,33 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
                 ok = false;
             }
         }
+        if let Some(h) = o.height {
+            if p.finite(&format!("{path}.height"), h) && h <= 0.0 {
+                p.add(
+                    format!("{path}.height"),
+                    format!("is {h}, must be positive"),
+                );
+            }
+        }
         if ok {
             obstacles.push(Obstacle {
                 id: o.id.clone(),
                 points,
                 closed: o.closed,
+                height: o.height,
             });
         }
     }
+
+    let is_3d = f.targets.iter().any(|t| t.height.is_some())
+        || f.obstacles.iter().any(|o| o.height.is_some());
+    if is_3d {
+        check_3d(f, &mut p);
+    }
+    let altitudes = match &f.altitudes {
+        Some(a) => validate_altitudes(a, &mut p),
+        None => Altitudes::default(),
+    };
 
     let fleet = f.fleet.as_ref().and_then(|fl| validate_fleet(fl, &mut p));
 
@@ -208,11 +252,147 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
             r_min: c.r_min,
             r_max: c.r_max,
             max_view_angle: c.max_view_angle_deg.to_radians(),
+            vertical_aov: gimbal[0],
+            tilt_min: gimbal[1],
+            tilt_max: gimbal[2],
+            max_elevation: gimbal[3],
         },
         targets: targets.into_iter().map(|(_, t)| t).collect(),
         obstacles,
         fleet,
+        altitudes,
     })
+}
+
+/// The 3D camera fields, in radians: `[vertical_aov, tilt_min, tilt_max, max_elevation]`.
+fn validate_gimbal(c: &super::CameraSpec, p: &mut Problems) -> [f64; 4] {
+    let mut in_range = |path: &str, v: Option<f64>, default: f64, lo: f64, hi: f64, open: bool| {
+        let Some(v) = v else {
+            return default;
+        };
+        if p.finite(path, v) {
+            let ok = if open {
+                v > lo && v < hi
+            } else {
+                v >= lo && v <= hi
+            };
+            if !ok {
+                let (l, r) = if open { ("(", ")") } else { ("[", "]") };
+                p.add(
+                    path,
+                    format!("is {v}, expected a value in {l}{lo}, {hi}{r}"),
+                );
+            }
+        }
+        v.to_radians()
+    };
+    let vertical = in_range(
+        "camera.vertical_aov_deg",
+        c.vertical_aov_deg,
+        Camera::vertical_aov_for(c.aov_deg.to_radians()).to_degrees(),
+        0.0,
+        180.0,
+        true,
+    );
+    let tilt_min = in_range(
+        "camera.tilt_min_deg",
+        c.tilt_min_deg,
+        -90.0,
+        -90.0,
+        90.0,
+        false,
+    );
+    let tilt_max = in_range(
+        "camera.tilt_max_deg",
+        c.tilt_max_deg,
+        30.0,
+        -90.0,
+        90.0,
+        false,
+    );
+    if tilt_min > tilt_max {
+        p.add(
+            "camera.tilt_min_deg",
+            format!(
+                "is {}, must not exceed tilt_max_deg ({})",
+                tilt_min.to_degrees(),
+                tilt_max.to_degrees()
+            ),
+        );
+    }
+    let elevation = c.max_elevation_deg.unwrap_or(60.0);
+    if p.finite("camera.max_elevation_deg", elevation) && !(elevation > 0.0 && elevation <= 90.0) {
+        p.add(
+            "camera.max_elevation_deg",
+            format!("is {elevation}, expected a value in (0, 90]"),
+        );
+    }
+    [vertical, tilt_min, tilt_max, elevation.to_radians()]
+}
+
+/// Rules that hold once any height makes the scenario 3D.
+fn check_3d(f: &ScenarioFile, p: &mut Problems) {
+    if f.camera.aov_deg >= 180.0 {
+        p.add(
+            "camera.aov_deg",
+            format!(
+                "is {}, but a 3D scenario (it has heights) needs a pinhole camera, below 180",
+                f.camera.aov_deg
+            ),
+        );
+    }
+    for (i, t) in f.targets.iter().enumerate() {
+        if t.height.is_none() {
+            p.add(
+                format!("targets[{i}].height"),
+                "is missing; in a 3D scenario (some target or obstacle has a height) every target needs one",
+            );
+        }
+    }
+}
+
+fn validate_altitudes(a: &super::AltitudesSpec, p: &mut Problems) -> Altitudes {
+    let ok = [
+        ("altitudes.min", a.min),
+        ("altitudes.max", a.max),
+        ("altitudes.step", a.step),
+    ]
+    .iter()
+    .all(|(path, v)| p.finite(path, *v));
+    if let Some(h) = a.preferred_altitude {
+        p.finite("altitudes.preferred_altitude", h);
+    }
+    if ok {
+        if a.min < 0.0 {
+            p.add(
+                "altitudes.min",
+                format!("is {}, must not be negative", a.min),
+            );
+        }
+        if a.max < a.min {
+            p.add(
+                "altitudes.max",
+                format!("is {}, must not be below min ({})", a.max, a.min),
+            );
+        }
+        if a.step <= 0.0 {
+            p.add("altitudes.step", format!("is {}, must be positive", a.step));
+        } else if (a.max - a.min) / a.step > 1000.0 {
+            p.add(
+                "altitudes.step",
+                format!(
+                    "is {}: {} to {} would be more than 1000 altitudes",
+                    a.step, a.min, a.max
+                ),
+            );
+        }
+    }
+    Altitudes {
+        min: a.min,
+        max: a.max,
+        step: a.step,
+        preferred: a.preferred_altitude,
+    }
 }
 
 fn validate_fleet(f: &super::FleetSpec, p: &mut Problems) -> Option<Fleet> {
@@ -316,8 +496,27 @@ pub fn check_plan(plan: &Plan, scenario: &Scenario) -> Result<(), Vec<Problem>> 
         if !seen.insert(c.id.as_str()) {
             p.add(format!("{path}.id"), format!("\"{}\" is used twice", c.id));
         }
-        p.point(&format!("{path}.position"), c.position);
+        let position = format!("{path}.position");
+        if c.position.coordinates().any(|v| !v.is_finite()) {
+            p.add(
+                &position,
+                format!("is {:?}, expected finite coordinates", c.position.xy),
+            );
+        }
+        if c.position.z.is_some() != scenario.is_3d() {
+            p.add(
+                position,
+                if scenario.is_3d() {
+                    "has 2 coordinates, but the scenario is 3D: expected [x, y, z]"
+                } else {
+                    "has 3 coordinates, but the scenario is 2D: expected [x, y]"
+                },
+            );
+        }
         p.finite(&format!("{path}.heading_deg"), c.heading_deg);
+        if let Some(tilt) = c.tilt_deg {
+            p.finite(&format!("{path}.tilt_deg"), tilt);
+        }
         for (j, t) in c.covers.iter().enumerate() {
             if !targets.contains(t.as_str()) {
                 p.add(

@@ -5,8 +5,10 @@
 
 pub mod angle;
 pub mod orient;
+pub mod polygon;
 pub mod segment;
 
 pub use angle::{angle_between, normalize_pos, normalize_signed, polar};
 pub use orient::{orient, Side};
+pub use polygon::winding_number;
 pub use segment::{point_segment_distance, segments_intersect, Segment};

@@ -11,5 +11,5 @@ mod target;
 
 pub use camera::Camera;
 pub use obstacle::Obstacle;
-pub use scenario::{Fleet, Scenario};
+pub use scenario::{Altitudes, Fleet, Scenario};
 pub use target::Target;

@@ -11,6 +11,9 @@ pub struct Obstacle {
     pub points: Vec<DVec2>,
     /// Whether the last vertex joins the first, enclosing a solid region.
     pub closed: bool,
+    /// 3D only: height of the walls (and roof, when closed) above the ground, metres; `None`
+    /// means unbounded: it blocks at every altitude, as in 2D.
+    pub height: Option<f64>,
 }
 
 impl Obstacle {
@@ -23,6 +26,7 @@ impl Obstacle {
     ///     id: "box".into(),
     ///     points: vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y],
     ///     closed: true,
+    ///     height: None,
     /// };
     /// assert_eq!(square.edges().count(), 4);
     /// ```

@@ -18,6 +18,48 @@ pub struct Scenario {
     pub obstacles: Vec<Obstacle>,
     /// The fixed fleet that flies the plan, when the scenario has one.
     pub fleet: Option<Fleet>,
+    /// 3D only: the flying altitudes to consider.
+    pub altitudes: Altitudes,
+}
+
+/// The flying altitudes a 3D planner considers: `min, min + step, …` up to `max`.
+///
+/// ```
+/// let a = argus_core::model::Altitudes::default();
+/// assert_eq!(a.levels(), vec![2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Altitudes {
+    /// Lowest altitude, metres.
+    pub min: f64,
+    /// Highest altitude, metres.
+    pub max: f64,
+    /// Spacing, metres.
+    pub step: f64,
+    /// Among configurations that cover the same targets, keep the one nearest this altitude
+    /// (`None`: the lowest).
+    pub preferred: Option<f64>,
+}
+
+impl Default for Altitudes {
+    /// 2 m to 20 m every 2 m, no preference.
+    fn default() -> Self {
+        Altitudes {
+            min: 2.0,
+            max: 20.0,
+            step: 2.0,
+            preferred: None,
+        }
+    }
+}
+
+impl Altitudes {
+    /// The altitudes, lowest first; `max` is included when the steps land on it (within a
+    /// millionth of a step).
+    pub fn levels(&self) -> Vec<f64> {
+        let n = ((self.max - self.min) / self.step + 1e-6).floor().max(0.0) as usize;
+        (0..=n).map(|k| self.min + k as f64 * self.step).collect()
+    }
 }
 
 /// A fixed fleet of drones for routing (paper §8.2): the plan's cameras become the stops of
@@ -90,6 +132,13 @@ impl Scenario {
             .map(|(lo, hi)| (hi - lo).max_element())
             .unwrap_or(0.0);
         Tolerance::for_scale(self.camera.r_max.max(extent))
+    }
+
+    /// Whether any target or obstacle has a height: the scenario is then planned and checked
+    /// in 3D.
+    pub fn is_3d(&self) -> bool {
+        self.targets.iter().any(|t| t.height.is_some())
+            || self.obstacles.iter().any(|o| o.height.is_some())
     }
 
     /// Index of the target with this id.

@@ -16,6 +16,10 @@ pub struct Target {
     /// Width of the centred feature that must be covered (paper §8.3); `None` means the whole
     /// segment. The whole segment occludes other targets either way.
     pub feature_width: Option<f64>,
+    /// 3D only: height of the vertical rectangle standing on the segment, metres; `None` in 2D.
+    pub height: Option<f64>,
+    /// 3D only: height of the rectangle's lower edge above the ground, metres.
+    pub base: f64,
 }
 
 impl Target {
@@ -34,7 +38,28 @@ impl Target {
             b,
             pose: (b - a).perp().normalize(),
             feature_width: None,
+            height: None,
+            base: 0.0,
         }
+    }
+
+    /// The same target as a vertical rectangle from `base` to `base + height` (3D).
+    ///
+    /// ```
+    /// use argus_core::Target;
+    /// use glam::DVec2;
+    /// let person = Target::facing_left("p1", DVec2::ZERO, DVec2::X * 0.5).standing(0.0, 1.8);
+    /// assert_eq!(person.top(), 1.8);
+    /// ```
+    pub fn standing(mut self, base: f64, height: f64) -> Self {
+        self.base = base;
+        self.height = Some(height);
+        self
+    }
+
+    /// Height of the rectangle's upper edge: `base + height` (just `base` in 2D).
+    pub fn top(&self) -> f64 {
+        self.base + self.height.unwrap_or(0.0)
     }
 
     /// The whole segment, as it occludes.
