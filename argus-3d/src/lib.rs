@@ -1,4 +1,27 @@
-//! Argus in three dimensions (to come): one 2D problem per flying altitude, occlusion from
-//! shadow prisms, pan-tilt sweeps and an exact 3D full-coverage check built on parry3d.
+//! Argus in three dimensions (paper §8.1): targets are vertical rectangles, obstacles are walls
+//! and solid prisms with heights, and drones fly at chosen altitudes with a pan-tilt gimbal.
 //!
-//! This crate holds no code yet; see the project's issue tracker for its design.
+//! - [`scene`]: the 3D shapes of a scenario (target rectangles, walls);
+//! - [`coverage`]: the exact 3D full-coverage predicate ([`Coverage3::check`]), built on
+//!   parry3d's GJK, the single source of truth in 3D;
+//! - [`slice`]: one altitude's 2D problem: horizontal ranges and shadow-prism cuts;
+//! - [`sweep`]: the pan-tilt sweep at one location;
+//! - [`planner`]: the slice planner, [`plan`];
+//! - [`generate`]: random 3D plazas;
+//! - [`verify`](mod@verify): [`verify`] for 3D plans.
+//!
+//! A scenario is 3D when any target or obstacle has a height ([`argus_core::Scenario::is_3d`]);
+//! it is read, validated and written with `argus_core::file` like any other.
+
+pub mod coverage;
+pub mod generate;
+pub mod planner;
+pub mod scene;
+pub mod slice;
+pub mod sweep;
+pub mod verify;
+
+pub use coverage::{Coverage3, Pose3};
+pub use planner::{plan, Options, METHOD};
+pub use sweep::Configuration3;
+pub use verify::verify;

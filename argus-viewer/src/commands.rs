@@ -2,20 +2,41 @@
 
 use crate::recording::{Options as RecordOptions, Recording, Sink};
 use crate::{CliError, Output};
+use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic};
 use argus_core::generate::{generate as generate_scenario, GenerateOptions};
-use argus_core::model::Fleet;
-use argus_core::{plan_traced, verify as verify_plan, PlanOptions};
+use argus_core::model::{Altitudes, Fleet};
+use argus_core::{
+    plan_traced, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// Which planner `argus plan` runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Planner {
+    /// `slice` for 3D scenarios, `bcpf` otherwise.
+    Auto,
+    /// A 2D method of `argus_core`.
+    Flat(Method),
+    /// The 3D slice planner of `argus_3d`.
+    Slice,
+}
 
 /// Arguments of `argus plan`.
 #[derive(Debug, Clone)]
 pub struct PlanArgs {
     /// Scenario file.
     pub scenario: PathBuf,
-    /// Planner options.
+    /// Which planner.
+    pub planner: Planner,
+    /// Planner options (the 3D planner reads `eps_a`, `eps_r` and `timings`).
     pub options: PlanOptions,
+    /// Flying altitudes for 3D planning (overrides the scenario's `altitudes`, but for its
+    /// preferred altitude).
+    pub altitudes: Option<Altitudes>,
+    /// Preferred altitude for 3D planning (overrides the scenario's).
+    pub preferred_altitude: Option<f64>,
     /// Where to write the plan; standard output when `None`.
     pub output: Option<PathBuf>,
     /// Route this many drones over the cameras (overrides the scenario's `fleet.drones`).
@@ -30,9 +51,58 @@ pub struct PlanArgs {
 
 /// `argus plan`: plan, write the plan, summarise on stderr.
 pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
-    let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    let mut scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    let slice = match args.planner {
+        Planner::Auto => scenario.is_3d(),
+        Planner::Flat(_) => false,
+        Planner::Slice => true,
+    };
+    if slice && !scenario.is_3d() {
+        return Err(CliError::input(format!(
+            "{}: --method slice plans 3D scenarios, and no target or obstacle has a height",
+            args.scenario.display()
+        )));
+    }
+    if !slice && scenario.is_3d() {
+        return Err(CliError::input(format!(
+            "{}: the scenario is 3D (it has heights); plan it with --method slice, the default for it",
+            args.scenario.display()
+        )));
+    }
+    if let Some(a) = args.altitudes {
+        scenario.altitudes = Altitudes {
+            preferred: scenario.altitudes.preferred,
+            ..a
+        };
+    }
+    if let Some(h) = args.preferred_altitude {
+        if !h.is_finite() {
+            return Err(CliError::input(format!(
+                "--preferred-altitude {h}: expected a finite altitude"
+            )));
+        }
+        scenario.altitudes.preferred = Some(h);
+    }
     let started = Instant::now();
-    let (mut plan, trace) = plan_traced(&scenario, &args.options).map_err(CliError::input)?;
+    let (mut plan, trace) = if slice {
+        let options = argus_3d::Options {
+            eps_a: args.options.eps_a,
+            eps_r: args.options.eps_r,
+            timings: args.options.timings,
+        };
+        let plan = argus_3d::plan(&scenario, &options).map_err(CliError::input)?;
+        (plan, None)
+    } else {
+        let options = PlanOptions {
+            method: match args.planner {
+                Planner::Flat(m) => m,
+                _ => Method::Bcpf,
+            },
+            ..args.options.clone()
+        };
+        let (plan, trace) = plan_traced(&scenario, &options).map_err(CliError::input)?;
+        (plan, Some(trace))
+    };
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let fleet = match (&scenario.fleet, args.drones) {
         (Some(f), k) => Some(Fleet {
@@ -69,10 +139,12 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     out.stderr.push_str(&fleet_summary);
     if let Some((sink, options)) = &args.recording {
         let t0 = Instant::now();
-        let verification = verify_plan(&scenario, &plan);
+        let verification = check(&scenario, &plan);
         let rec = Recording::open(sink, &scenario.name, *options)?;
         rec.scenario(&scenario, Some(&verification))?;
-        rec.planner(&scenario, &plan, &trace)?;
+        if let Some(trace) = &trace {
+            rec.planner(&scenario, &plan, trace)?;
+        }
         let depot = (!plan.routes.is_empty()).then(|| scenario_depot(&scenario));
         rec.plan(&scenario, &plan, &verification, depot)?;
         rec.finish()?;
@@ -101,7 +173,7 @@ pub fn view(
     let plan = plan
         .map(|p| read_plan(p, &scenario).map_err(CliError::input))
         .transpose()?;
-    let verification = plan.as_ref().map(|p| verify_plan(&scenario, p));
+    let verification = plan.as_ref().map(|p| check(&scenario, p));
     let rec = Recording::open(sink, &scenario.name, options)?;
     rec.scenario(&scenario, verification.as_ref())?;
     if let (Some(p), Some(v)) = (&plan, &verification) {
@@ -113,6 +185,15 @@ pub fn view(
         stderr: format!("recording: {}\n", describe(sink)),
         ..Output::default()
     })
+}
+
+/// Verify with the predicate of the scenario's kind: 3D when it has heights.
+pub fn check(scenario: &Scenario, plan: &Plan) -> Verification {
+    if scenario.is_3d() {
+        argus_3d::verify(scenario, plan)
+    } else {
+        verify_plan(scenario, plan)
+    }
 }
 
 /// The fleet's depot (the origin without a fleet section, as `argus plan --drones` assumes).
@@ -134,7 +215,7 @@ fn describe(sink: &Sink) -> String {
 pub fn verify(scenario: &Path, plan: &Path) -> Result<Output, CliError> {
     let scenario = read_scenario(scenario).map_err(CliError::input)?;
     let plan = read_plan(plan, &scenario).map_err(CliError::input)?;
-    let v = verify_plan(&scenario, &plan);
+    let v = check(&scenario, &plan);
     Ok(Output {
         stdout: v.report(&scenario, &plan),
         stderr: String::new(),
@@ -145,6 +226,14 @@ pub fn verify(scenario: &Path, plan: &Path) -> Result<Output, CliError> {
 /// `argus generate`: a random scenario file.
 pub fn generate(options: &GenerateOptions, output: Option<&Path>) -> Result<Output, CliError> {
     let f = generate_scenario(options).map_err(CliError::input)?;
+    let mut out = Output::default();
+    write_or_print(output, to_json(&f), &mut out)?;
+    Ok(out)
+}
+
+/// `argus generate --plaza`: a random 3D plaza.
+pub fn generate_plaza(options: &PlazaOptions, output: Option<&Path>) -> Result<Output, CliError> {
+    let f = plaza(options).map_err(CliError::input)?;
     let mut out = Output::default();
     write_or_print(output, to_json(&f), &mut out)?;
     Ok(out)

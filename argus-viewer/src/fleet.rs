@@ -28,7 +28,7 @@ pub fn route_plan(plan: &mut Plan, fleet: &Fleet, seed: u64) -> Result<String, C
         .chain(
             plan.cameras
                 .iter()
-                .map(|c| DVec3::new(c.position[0], c.position[1], fleet.altitude)),
+                .map(|c| c.position.with_altitude(fleet.altitude)),
         )
         .collect();
     let stops = plan

@@ -1,10 +1,12 @@
 //! The `argus` binary: parse flags, call [`argus_viewer::commands`], print, exit.
 
+use argus_3d::generate::PlazaOptions;
 use argus_core::generate::GenerateOptions;
+use argus_core::model::Altitudes;
 use argus_core::sweep::HeadingRule;
 use argus_core::{Method, PlanOptions};
 use argus_mtsp::{Distance, Objective, SolveOptions, StopBounds};
-use argus_viewer::commands::{self, PlanArgs};
+use argus_viewer::commands::{self, PlanArgs, Planner};
 use argus_viewer::recording::{Options as RecordOptions, Sink};
 use argus_viewer::route;
 use argus_viewer::{CliError, Output};
@@ -33,9 +35,19 @@ enum Command {
     Plan {
         /// Scenario file (argus-scenario/1 JSON).
         scenario: PathBuf,
-        /// Candidate generator: bcpf (BCPF sampling) or grid (the uniform grid baseline).
-        #[arg(long, default_value = "bcpf", value_parser = parse_method)]
-        method: Method,
+        /// Planner: bcpf (2D BCPF sampling), grid (the 2D uniform grid baseline) or slice (3D:
+        /// one 2D problem per flying altitude) [default: slice when a target or obstacle has a
+        /// height, else bcpf].
+        #[arg(long, value_parser = parse_method)]
+        method: Option<Planner>,
+        /// 3D: flying altitudes MIN:MAX:STEP, metres, or a single altitude H (overrides the
+        /// scenario's altitudes).
+        #[arg(long, value_name = "MIN:MAX:STEP", value_parser = parse_altitudes)]
+        altitudes: Option<Altitudes>,
+        /// 3D: among configurations that cover the same targets, keep the one nearest this
+        /// altitude [default: the scenario's, else the lowest].
+        #[arg(long, value_name = "M")]
+        preferred_altitude: Option<f64>,
         /// Grid baseline: grid spacing, metres (the paper uses 10, 5 and 2).
         #[arg(long, default_value_t = 5.0, value_name = "M")]
         eps: f64,
@@ -95,9 +107,13 @@ enum Command {
     /// Write a random scenario as in the paper's simulation study (§7.2).
     #[command(after_help = "Example:\n  argus generate --targets 140 --seed 7 -o random-140.json")]
     Generate {
-        /// Number of targets.
-        #[arg(long, value_name = "N")]
-        targets: usize,
+        /// Number of targets (with --plaza: people) [required unless --plaza, which has 40].
+        #[arg(long, value_name = "N", required_unless_present = "plaza")]
+        targets: Option<usize>,
+        /// A 3D plaza instead (as datasets/plaza-3d.json, which is --plaza --seed 1): buildings
+        /// 10–30 m tall, low walls and kiosks, people 1.8 m tall in groups; --width is its side.
+        #[arg(long)]
+        plaza: bool,
         /// Random seed.
         #[arg(long, value_name = "S")]
         seed: u64,
@@ -110,12 +126,12 @@ enum Command {
         /// Width of every target, metres.
         #[arg(long, default_value_t = 1.0, value_name = "M")]
         target_width: f64,
-        /// Camera angle of view, degrees.
-        #[arg(long, default_value_t = 100.0, value_name = "DEG")]
-        aov: f64,
-        /// Camera range r_max, metres.
-        #[arg(long, default_value_t = 30.0, value_name = "M")]
-        r_max: f64,
+        /// Camera angle of view, degrees [default: 100; with --plaza 90].
+        #[arg(long, value_name = "DEG")]
+        aov: Option<f64>,
+        /// Camera range r_max, metres [default: 30; with --plaza 25].
+        #[arg(long, value_name = "M")]
+        r_max: Option<f64>,
         /// Number of random walls.
         #[arg(long, default_value_t = 0, value_name = "K")]
         obstacles: usize,
@@ -220,8 +236,46 @@ fn parse_heading(s: &str) -> Result<HeadingRule, String> {
     s.parse()
 }
 
-fn parse_method(s: &str) -> Result<Method, String> {
-    s.parse()
+fn parse_method(s: &str) -> Result<Planner, String> {
+    match s {
+        "slice" => Ok(Planner::Slice),
+        other => other
+            .parse::<Method>()
+            .map(Planner::Flat)
+            .map_err(|_| format!("unknown method \"{other}\"; expected one of: bcpf, grid, slice")),
+    }
+}
+
+fn parse_altitudes(s: &str) -> Result<Altitudes, String> {
+    let parts: Vec<f64> = s
+        .split(':')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("\"{v}\" is not a number"))
+        })
+        .collect::<Result<_, _>>()?;
+    let (min, max, step) = match parts[..] {
+        [h] => (h, h, 1.0),
+        [min, max, step] => (min, max, step),
+        _ => return Err("expected MIN:MAX:STEP or a single altitude".into()),
+    };
+    let ok = [min, max, step].iter().all(|v| v.is_finite())
+        && min >= 0.0
+        && max >= min
+        && step > 0.0
+        && (max - min) / step <= 1000.0;
+    if !ok {
+        return Err(format!(
+            "{s}: expected 0 ≤ MIN ≤ MAX, STEP > 0 and at most 1000 altitudes"
+        ));
+    }
+    Ok(Altitudes {
+        min,
+        max,
+        step,
+        preferred: None,
+    })
 }
 
 fn run(cli: Cli) -> Result<Output, CliError> {
@@ -229,6 +283,8 @@ fn run(cli: Cli) -> Result<Output, CliError> {
         Command::Plan {
             scenario,
             method,
+            altitudes,
+            preferred_altitude,
             eps,
             heading,
             eps_a,
@@ -241,8 +297,11 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             record,
         } => commands::plan(&PlanArgs {
             scenario,
+            planner: method.unwrap_or(Planner::Auto),
+            altitudes,
+            preferred_altitude,
             options: PlanOptions {
-                method,
+                method: Method::Bcpf,
                 eps_a,
                 eps_r,
                 grid_eps: eps,
@@ -268,6 +327,30 @@ fn run(cli: Cli) -> Result<Output, CliError> {
         Command::Verify { scenario, plan } => commands::verify(&scenario, &plan),
         Command::Generate {
             targets,
+            plaza: true,
+            seed,
+            width,
+            aov,
+            r_max,
+            output,
+            ..
+        } => {
+            let d = PlazaOptions::default();
+            let options = PlazaOptions {
+                seed,
+                size: width,
+                people: targets.unwrap_or(d.people),
+                camera: (
+                    aov.unwrap_or(d.camera.0),
+                    d.camera.1,
+                    r_max.unwrap_or(d.camera.2),
+                ),
+                ..d
+            };
+            commands::generate_plaza(&options, output.as_deref())
+        }
+        Command::Generate {
+            targets,
             seed,
             width,
             height,
@@ -276,15 +359,16 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             r_max,
             obstacles,
             output,
+            ..
         } => commands::generate(
             &GenerateOptions {
-                targets,
+                targets: targets.unwrap_or_default(),
                 seed,
                 width,
                 height,
                 target_width,
-                aov_deg: aov,
-                r_max,
+                aov_deg: aov.unwrap_or(100.0),
+                r_max: r_max.unwrap_or(30.0),
                 obstacles,
                 ..GenerateOptions::default()
             },

@@ -222,3 +222,39 @@ fn paper_large_recording_stays_small() {
         80
     );
 }
+
+#[test]
+fn plaza_recording_puts_cameras_at_their_altitude() {
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = rrd_dir().join("plaza-3d.rrd");
+    let plan_path = dir.path().join("p.json");
+    let s = dataset("plaza-3d.json");
+    let (code, _, err) = parts(&argus([
+        "plan".as_ref(),
+        s.as_os_str(),
+        "--drones=3".as_ref(),
+        "--rrd".as_ref(),
+        rrd.as_os_str(),
+        "-o".as_ref(),
+        plan_path.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    let plan = read_json(&plan_path);
+    let entities = decode(&rrd);
+    for c in plan["cameras"].as_array().unwrap() {
+        let id = c["id"].as_str().unwrap();
+        let want: Vec<f32> = c["position"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap() as f32)
+            .collect();
+        let pos = positions(&entities[&format!("/world/cameras/{id}")]);
+        assert_eq!(pos, vec![[want[0], want[1], want[2]]], "{id}");
+        assert!(entities.contains_key(&format!("/world/cameras/{id}/fov")));
+    }
+    // Buildings are drawn with their walls: footprint, roof outline and vertical edges.
+    let building = &entities["/world/obstacles/building1"];
+    assert!(has_component(building, "LineStrips3D:strips"));
+    assert_eq!(plan["routes"].as_array().unwrap().len(), 3);
+}

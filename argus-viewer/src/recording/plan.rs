@@ -1,6 +1,6 @@
 //! The plan: cameras with their fields of view and sightlines, fleet routes, statistics.
 
-use super::scene::p3;
+use super::scene::{at, p3};
 use super::{log_err, paths, style, Recording};
 use crate::CliError;
 use argus_core::verify::Verification;
@@ -21,15 +21,20 @@ impl Recording {
         let half = s.camera.aov.min(std::f64::consts::TAU) * 0.5;
         for cam in &plan.cameras {
             let path = paths::camera(&cam.id);
-            let p = DVec2::from(cam.position);
+            let p = cam.position.xy();
+            let z = cam.position.z.unwrap_or(0.0);
             rec.log_static(
                 path.as_str(),
-                &rerun::Points3D::new([p3(p)])
+                &rerun::Points3D::new([at(p, z)])
                     .with_colors([style::CAMERA])
                     .with_radii([rerun::Radius::new_ui_points(6.0)])
                     .with_labels([cam.id.as_str()]),
             )
             .map_err(log_err)?;
+            if let Some(tilt) = cam.tilt_deg {
+                frustum(rec, &path, s, cam, tilt)?;
+                continue;
+            }
             // Wedge: the camera, out along the sector's edge, round the arc at r_max, back.
             let heading = cam.heading_deg.to_radians();
             let steps = 48;
@@ -69,7 +74,7 @@ impl Recording {
                 let mut pts = vec![d];
                 for id in &r.cameras {
                     if let Some(c) = plan.cameras.iter().find(|c| &c.id == id) {
-                        pts.push(p3(DVec2::from(c.position)));
+                        pts.push(at(c.position.xy(), c.position.z.unwrap_or(0.0)));
                     }
                 }
                 pts.push(d);
@@ -91,6 +96,57 @@ impl Recording {
         .map_err(log_err)?;
         Ok(())
     }
+}
+
+/// A 3D camera: its frustum out to the farthest target it covers, and sightlines to the centres
+/// of the targets it covers.
+fn frustum(
+    rec: &rerun::RecordingStream,
+    path: &str,
+    s: &Scenario,
+    cam: &argus_core::file::PlannedCamera,
+    tilt_deg: f64,
+) -> Result<(), CliError> {
+    let p = cam.position.with_altitude(0.0);
+    let centres: Vec<glam::DVec3> = cam
+        .covers
+        .iter()
+        .filter_map(|id| s.target_index(id))
+        .map(|t| {
+            let t = &s.targets[t];
+            t.midpoint().extend((t.base + t.top()) * 0.5)
+        })
+        .collect();
+    let reach = centres.iter().map(|c| c.distance(p)).fold(1.0, f64::max);
+    let (pan, tilt) = (cam.heading_deg.to_radians(), tilt_deg.to_radians());
+    let (sa, ca) = pan.sin_cos();
+    let (sb, cb) = tilt.sin_cos();
+    let forward = glam::DVec3::new(cb * ca, cb * sa, sb);
+    let right = glam::DVec3::new(sa, -ca, 0.0);
+    let up = right.cross(forward);
+    let (th, tv) = (
+        (s.camera.aov * 0.5).tan(),
+        (s.camera.vertical_aov * 0.5).tan(),
+    );
+    let f32s = |v: glam::DVec3| v.as_vec3().to_array();
+    let corners: Vec<[f32; 3]> = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+        .iter()
+        .map(|&(x, y)| f32s(p + (forward + right * (x * th) + up * (y * tv)) * reach))
+        .collect();
+    let mut strips: Vec<Vec<[f32; 3]>> = corners.iter().map(|c| vec![f32s(p), *c]).collect();
+    strips.push([&corners[..], &corners[..1]].concat());
+    rec.log_static(
+        format!("{path}/fov"),
+        &rerun::LineStrips3D::new(strips).with_colors([style::FOV]),
+    )
+    .map_err(log_err)?;
+    let lines: Vec<[[f32; 3]; 2]> = centres.iter().map(|c| [f32s(p), f32s(*c)]).collect();
+    rec.log_static(
+        format!("{path}/sightlines"),
+        &rerun::LineStrips3D::new(lines).with_colors([style::FOV]),
+    )
+    .map_err(log_err)?;
+    Ok(())
 }
 
 /// The statistics document.

@@ -74,7 +74,7 @@ impl Recording {
             let cam = &plan.cameras[step.camera];
             rec.log(
                 paths::GREEDY_PICK,
-                &rerun::Points3D::new([p3(DVec2::from(cam.position))])
+                &rerun::Points3D::new([p3(cam.position.xy())])
                     .with_colors([style::PICK])
                     .with_radii([rerun::Radius::new_ui_points(8.0)])
                     .with_labels([format!("{} (+{})", cam.id, step.newly_covered.len())]),

@@ -7,7 +7,17 @@ use argus_core::Scenario;
 
 /// A 2D point at z = 0, as rerun wants it.
 pub(crate) fn p3(v: glam::DVec2) -> [f32; 3] {
-    [v.x as f32, v.y as f32, 0.0]
+    at(v, 0.0)
+}
+
+/// A 2D point at height `z`, as rerun wants it.
+pub(crate) fn at(v: glam::DVec2, z: f64) -> [f32; 3] {
+    [v.x as f32, v.y as f32, z as f32]
+}
+
+/// The outline of the vertical rectangle over `a → b` from `z0` to `z1`, as one closed strip.
+fn rectangle(a: glam::DVec2, b: glam::DVec2, z0: f64, z1: f64) -> Vec<[f32; 3]> {
+    vec![at(a, z0), at(b, z0), at(b, z1), at(a, z1), at(a, z0)]
 }
 
 impl Recording {
@@ -24,9 +34,14 @@ impl Recording {
             };
             let path = paths::target(&t.id);
             let width = t.width() as f32;
+            let outline = match t.height {
+                Some(_) => rectangle(t.a, t.b, t.base, t.top()),
+                None => vec![p3(t.a), p3(t.b)],
+            };
+            let mid = (t.base + t.top()) * 0.5;
             rec.log_static(
                 path.as_str(),
-                &rerun::LineStrips3D::new([[p3(t.a), p3(t.b)]])
+                &rerun::LineStrips3D::new([outline])
                     .with_colors([colour])
                     .with_radii([rerun::Radius::new_ui_points(3.0)])
                     .with_labels([t.id.as_str()]),
@@ -36,7 +51,7 @@ impl Recording {
             rec.log_static(
                 format!("{path}/facing"),
                 &rerun::Arrows3D::from_vectors([[arrow.x, arrow.y, 0.0]])
-                    .with_origins([p3(t.midpoint())])
+                    .with_origins([at(t.midpoint(), mid)])
                     .with_colors([colour]),
             )
             .map_err(log_err)?;
@@ -46,9 +61,15 @@ impl Recording {
             if o.closed {
                 pts.push(pts[0]);
             }
+            let mut strips = vec![pts];
+            if let Some(h) = o.height {
+                // Walls: the footprint raised to the top, and the vertical edges.
+                strips.push(strips[0].iter().map(|p| [p[0], p[1], h as f32]).collect());
+                strips.extend(o.points.iter().map(|p| vec![p3(*p), at(*p, h)]));
+            }
             rec.log_static(
                 paths::obstacle(&o.id).as_str(),
-                &rerun::LineStrips3D::new([pts])
+                &rerun::LineStrips3D::new(strips)
                     .with_colors([style::OBSTACLE])
                     .with_radii([rerun::Radius::new_ui_points(2.0)])
                     .with_labels([o.id.as_str()]),

@@ -1,0 +1,347 @@
+//! The slice planner (paper §8.1): one 2D problem per flying altitude, candidates from the
+//! foundation's BCPF sampler, a pan-tilt sweep at each, configurations merged across altitudes,
+//! greedy set cover, then pan-tilt optimisation of the chosen cameras.
+
+use crate::coverage::{Coverage3, Pose3};
+use crate::scene::Rect;
+use crate::slice::ranges;
+use crate::sweep::{sweep, Configuration3};
+use argus_core::candidates::BcpfSampling;
+use argus_core::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
+use argus_core::geometry::normalize_signed;
+use argus_core::set_cover::{greedy, CandidateSet};
+use argus_core::{Camera, PlanError, Scenario};
+use glam::DVec3;
+use rayon::prelude::*;
+use std::collections::{BTreeMap, HashMap};
+
+/// The method name written to plan files.
+pub const METHOD: &str = "slice";
+
+/// How to plan in 3D.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Angular step of BCPF sampling per slice, radians (default 0.1).
+    pub eps_a: f64,
+    /// Radial step of BCPF sampling, metres (default: the slice's range, boundary only).
+    pub eps_r: Option<f64>,
+    /// Record the planning time in `stats.seconds`.
+    pub timings: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            eps_a: 0.1,
+            eps_r: None,
+            timings: false,
+        }
+    }
+}
+
+/// A candidate location: where, and which target's slice BCPF it was sampled on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidate3 {
+    /// Position; `z` is the slice's altitude.
+    pub position: DVec3,
+    /// The target whose BCPF produced it.
+    pub source: usize,
+}
+
+/// Plan the fewest drones that fully cover every coverable target of a 3D `scenario`.
+///
+/// Deterministic: the same scenario and options give the same plan whatever the number of
+/// rayon threads. Every camera's `covers` passes [`Coverage3::check`] at the pose exactly as
+/// written.
+///
+/// ```
+/// use argus_3d::{plan, Options};
+/// use argus_core::{Camera, Obstacle, Scenario, Target};
+/// use glam::DVec2;
+/// // Two people facing a 2.5 m wall 2 m away; seen from at least 5 m, within 60° of their
+/// // facing, so from beyond the wall.
+/// let person = |id: &str, x: f64| {
+///     Target::facing_left(id, DVec2::new(x, 0.0), DVec2::new(x + 0.5, 0.0)).standing(0.0, 1.8)
+/// };
+/// let s = Scenario {
+///     name: "wall".into(),
+///     camera: Camera {
+///         r_min: 5.0,
+///         max_view_angle: 60f64.to_radians(),
+///         ..Camera::new_deg(90.0, 25.0)
+///     },
+///     targets: vec![person("p1", 0.0), person("p2", 2.0)],
+///     obstacles: vec![Obstacle {
+///         id: "wall".into(),
+///         points: vec![DVec2::new(-30.0, 2.0), DVec2::new(30.0, 2.0)],
+///         closed: false,
+///         height: Some(2.5),
+///     }],
+///     fleet: None,
+///     altitudes: Default::default(),
+/// };
+/// let p = plan(&s, &Options::default()).unwrap();
+/// assert_eq!(p.cameras.len(), 1);
+/// let z = p.cameras[0].position.z.unwrap();
+/// assert!(z > 2.5, "flies over the wall: {z}");
+/// assert!(argus_3d::verify(&s, &p).passed());
+/// ```
+pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
+    if !(options.eps_a > 0.0 && options.eps_a.is_finite()) {
+        return Err(PlanError::InvalidOption {
+            option: "eps-a",
+            message: format!("is {}, must be positive", options.eps_a),
+        });
+    }
+    if let Some(r) = options.eps_r {
+        if !(r > 0.0 && r.is_finite()) {
+            return Err(PlanError::InvalidOption {
+                option: "eps-r",
+                message: format!("is {r}, must be positive"),
+            });
+        }
+    }
+    let started = std::time::Instant::now();
+    let coverage = Coverage3::new(scenario);
+    let candidates = candidates(&coverage, options);
+    let configurations: Vec<Configuration3> = candidates
+        .par_iter()
+        .flat_map_iter(|c| sweep(&coverage, c.position))
+        .collect();
+    let swept = configurations.len();
+    let kept = merge(&coverage, configurations);
+    let sets: Vec<CandidateSet<'_>> = kept
+        .iter()
+        .map(|c| CandidateSet {
+            elements: &c.covers,
+            cost: c.deviation,
+        })
+        .collect();
+    let n = scenario.targets.len();
+    let chosen = greedy(n, &sets);
+    let mut coverable = vec![false; n];
+    for c in &kept {
+        for &t in &c.covers {
+            coverable[t as usize] = true;
+        }
+    }
+    let cameras = chosen
+        .par_iter()
+        .map(|&i| optimise(&coverage, &kept[i]))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .enumerate()
+        .map(|(k, c)| PlannedCamera {
+            id: format!("c{}", k + 1),
+            position: c.position.to_array().into(),
+            heading_deg: c.pan_deg,
+            tilt_deg: Some(c.tilt_deg),
+            covers: c
+                .covers
+                .iter()
+                .map(|&t| scenario.targets[t as usize].id.clone())
+                .collect(),
+        })
+        .collect();
+    let uncoverable = (0..n)
+        .filter(|&t| !coverable[t])
+        .map(|t| Uncoverable {
+            target: scenario.targets[t].id.clone(),
+            reason: explain_uncoverable(&coverage, &candidates, t),
+        })
+        .collect();
+    Ok(Plan {
+        format: PLAN_FORMAT.to_string(),
+        scenario: scenario.name.clone(),
+        method: METHOD.to_string(),
+        cameras,
+        uncoverable,
+        stats: Stats {
+            candidates: candidates.len(),
+            configurations: swept,
+            seconds: options.timings.then(|| started.elapsed().as_secs_f64()),
+        },
+        routes: Vec::new(),
+    })
+}
+
+/// Candidates of every slice: for each altitude and target, BCPF sampling with the slice's
+/// horizontal ranges, in (altitude, target) order.
+pub fn candidates(coverage: &Coverage3<'_>, options: &Options) -> Vec<Candidate3> {
+    let scenario = coverage.scenario();
+    let levels = scenario.altitudes.levels();
+    let jobs: Vec<(f64, usize)> = levels
+        .iter()
+        .flat_map(|&h| (0..scenario.targets.len()).map(move |t| (h, t)))
+        .collect();
+    let per_job: Vec<Vec<Candidate3>> = jobs
+        .par_iter()
+        .map(|&(h, t)| {
+            let rect = &coverage.scene().features[t];
+            let Some(cam) = slice_camera(&scenario.camera, rect, h) else {
+                return Vec::new();
+            };
+            let sampling = BcpfSampling {
+                eps_a: options.eps_a,
+                eps_r: options.eps_r,
+            };
+            sampling
+                .sample(&scenario.targets[t], &cam)
+                .into_iter()
+                .map(|p| Candidate3 {
+                    position: p.extend(h),
+                    source: t,
+                })
+                .collect()
+        })
+        .collect();
+    per_job.into_iter().flatten().collect()
+}
+
+/// The 2D camera of one slice for one target: the horizontal ranges of [`ranges`].
+fn slice_camera(camera: &Camera, rect: &Rect, h: f64) -> Option<Camera> {
+    let (lo, hi) = ranges(camera, rect, h)?;
+    Some(Camera {
+        r_min: lo,
+        r_max: hi,
+        ..*camera
+    })
+}
+
+/// Merge the slices: one configuration per cover set, the one nearest the preferred altitude
+/// (else the lowest), then the least deviation, then the earliest; each then checked exactly,
+/// keeping only the targets [`Coverage3::check`] accepts.
+fn merge(coverage: &Coverage3<'_>, configurations: Vec<Configuration3>) -> Vec<Configuration3> {
+    let preferred = coverage.scenario().altitudes.preferred;
+    let rank = |c: &Configuration3| match preferred {
+        Some(h) => (c.position.z - h).abs(),
+        None => c.position.z,
+    };
+    let mut best: HashMap<&[u32], usize> = HashMap::new();
+    for (i, c) in configurations.iter().enumerate() {
+        best.entry(&c.covers)
+            .and_modify(|j| {
+                let o = &configurations[*j];
+                let better = rank(c)
+                    .total_cmp(&rank(o))
+                    .then(c.deviation.total_cmp(&o.deviation))
+                    .is_lt();
+                if better {
+                    *j = i;
+                }
+            })
+            .or_insert(i);
+    }
+    let mut distinct: Vec<usize> = best.into_values().collect();
+    distinct.sort_unstable();
+    distinct
+        .par_iter()
+        .filter_map(|&i| {
+            let c = &configurations[i];
+            let pose = c.pose();
+            let covers: Vec<u32> = c
+                .covers
+                .iter()
+                .copied()
+                .filter(|&t| coverage.check(&pose, t as usize).is_ok())
+                .collect();
+            (!covers.is_empty()).then(|| Configuration3 {
+                deviation: coverage.deviation(&pose, &covers),
+                covers,
+                ..c.clone()
+            })
+        })
+        .collect()
+}
+
+/// Pan-tilt optimisation of a chosen camera: move the optical axis towards the direction that
+/// best centres the covered targets (the mean of the unit vectors to their centres, within the
+/// gimbal's limits), as far as every covered target stays fully covered, halving the step
+/// until it does.
+fn optimise(coverage: &Coverage3<'_>, c: &Configuration3) -> Configuration3 {
+    let cam = &coverage.scenario().camera;
+    let p = c.position;
+    let mean: DVec3 = c
+        .covers
+        .iter()
+        .map(|&t| (coverage.scene().features[t as usize].centre() - p).normalize())
+        .sum();
+    let aim = Pose3::looking_at(p, p + mean);
+    let goal = (
+        normalize_signed(aim.pan - c.pan_deg.to_radians()),
+        aim.tilt.clamp(cam.tilt_min, cam.tilt_max) - c.tilt_deg.to_radians(),
+    );
+    let mut step = 1.0;
+    for _ in 0..8 {
+        let pan_deg = normalize_signed(c.pan_deg.to_radians() + goal.0 * step).to_degrees();
+        let tilt_deg = (c.tilt_deg.to_radians() + goal.1 * step).to_degrees();
+        let pose = Pose3::from_degrees(p, pan_deg, tilt_deg);
+        let ok = c
+            .covers
+            .iter()
+            .all(|&t| coverage.check(&pose, t as usize).is_ok());
+        let deviation = coverage.deviation(&pose, &c.covers);
+        if ok && deviation < c.deviation {
+            return Configuration3 {
+                pan_deg,
+                tilt_deg,
+                deviation,
+                ..c.clone()
+            };
+        }
+        step *= 0.5;
+    }
+    c.clone()
+}
+
+/// Why no configuration covers target `t`: no altitude allows the range, or the conditions
+/// that fail at its own candidates, aiming straight at it (tallied, most frequent first).
+pub fn explain_uncoverable(
+    coverage: &Coverage3<'_>,
+    candidates: &[Candidate3],
+    t: usize,
+) -> String {
+    let scenario = coverage.scenario();
+    let cam = &scenario.camera;
+    let rect = &coverage.scene().features[t];
+    let a = &scenario.altitudes;
+    if a.levels().iter().all(|&h| ranges(cam, rect, h).is_none()) {
+        return format!(
+            "no altitude from {} m to {} m keeps all of it within r_max = {} m and {}° elevation",
+            a.min,
+            a.max,
+            cam.r_max,
+            cam.max_elevation.to_degrees()
+        );
+    }
+    let mut tally: BTreeMap<String, usize> = BTreeMap::new();
+    let mut total = 0;
+    for c in candidates.iter().filter(|c| c.source == t) {
+        total += 1;
+        let aim = Pose3::looking_at(c.position, rect.centre());
+        let pose = Pose3 {
+            tilt: aim.tilt.clamp(cam.tilt_min, cam.tilt_max),
+            ..aim
+        };
+        let key = match coverage.check(&pose, t) {
+            Ok(()) => "covered alone but not with the sweep's pan and tilt".to_string(),
+            Err(
+                f @ (argus_core::Failure::Occluded { .. }
+                | argus_core::Failure::InsideObstacle { .. }),
+            ) => f.describe(scenario),
+            Err(f) => f.condition().to_string(),
+        };
+        *tally.entry(key).or_default() += 1;
+    }
+    let mut counts: Vec<(String, usize)> = tally.into_iter().collect();
+    counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    let listed: Vec<String> = counts
+        .iter()
+        .take(3)
+        .map(|(k, n)| format!("{k} ({n})"))
+        .collect();
+    format!(
+        "no sampled location on its slices' BCPFs sees all of it ({total} tried): {}",
+        listed.join(", ")
+    )
+}

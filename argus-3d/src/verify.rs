@@ -1,0 +1,41 @@
+//! Checking a 3D plan with the 3D predicate (what `argus verify` does for 3D scenarios).
+
+use crate::coverage::{Coverage3, Pose3};
+use argus_core::file::{Plan, PlannedCamera};
+use argus_core::{verify_with, Scenario, Verification};
+
+/// The pose of a planned camera, exactly as every 3D checker reads it: a 2D position flies at
+/// altitude 0 and a missing tilt is horizontal.
+pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
+    Pose3::from_degrees(
+        camera.position.with_altitude(0.0),
+        camera.heading_deg,
+        camera.tilt_deg.unwrap_or(0.0),
+    )
+}
+
+/// Check `plan` against the 3D `scenario` with [`Coverage3::check`]. Ids in the plan must
+/// exist in the scenario ([`argus_core::file::check_plan`]).
+///
+/// ```
+/// use argus_3d::{plan, verify, Options};
+/// use argus_core::{Camera, Scenario, Target};
+/// use glam::DVec2;
+/// let s = Scenario {
+///     name: "one".into(),
+///     camera: Camera::new_deg(90.0, 25.0),
+///     targets: vec![Target::facing_left("p1", DVec2::ZERO, DVec2::X * 0.5).standing(0.0, 1.8)],
+///     obstacles: vec![],
+///     fleet: None,
+///     altitudes: Default::default(),
+/// };
+/// let mut p = plan(&s, &Options::default()).unwrap();
+/// assert!(verify(&s, &p).passed());
+/// p.cameras[0].tilt_deg = Some(80.0); // look at the sky
+/// assert!(!verify(&s, &p).passed());
+/// ```
+pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
+    let coverage = Coverage3::new(scenario);
+    let poses: Vec<Pose3> = plan.cameras.iter().map(pose_of).collect();
+    verify_with(scenario, plan, |c, t| coverage.check(&poses[c], t))
+}

@@ -1,0 +1,217 @@
+//! 3D through the binary: plaza-3d plans (slice, chosen on its own) and verifies, 3D plans are
+//! checked in 3D, 3D fields are validated, and the recording carries altitudes.
+
+mod common;
+use common::{argus, dataset, parts};
+use serde_json::Value;
+use std::path::Path;
+
+fn plan(scenario: &Path, out: &Path, extra: &[&str]) -> (i32, String) {
+    let mut args: Vec<&std::ffi::OsStr> = vec![
+        "plan".as_ref(),
+        scenario.as_os_str(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ];
+    args.extend(extra.iter().map(std::ffi::OsStr::new));
+    let (code, _, err) = parts(&argus(args));
+    (code, err)
+}
+
+fn read(p: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+#[test]
+fn plaza_plans_in_3d_and_verifies() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("plaza-3d.json");
+    let out = dir.path().join("plaza.plan.json");
+    let (code, err) = plan(&s, &out, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.starts_with("slice: "), "{err}");
+    let p = read(&out);
+    assert_eq!(p["method"], "slice");
+    assert!(p["uncoverable"].as_array().unwrap().is_empty());
+    for c in p["cameras"].as_array().unwrap() {
+        assert_eq!(c["position"].as_array().unwrap().len(), 3, "{c}");
+        assert!(c["tilt_deg"].is_f64(), "{c}");
+    }
+    let (code, report, _) = parts(&argus(["verify".as_ref(), s.as_os_str(), out.as_os_str()]));
+    assert_eq!(code, 0, "{report}");
+    assert!(report.contains("PASS: 40 of 40 targets"), "{report}");
+
+    // The same plan with a camera tilted to the sky fails, naming the frame.
+    let mut bad = p.clone();
+    bad["cameras"][0]["tilt_deg"] = serde_json::json!(30.0);
+    let bad_path = dir.path().join("bad.plan.json");
+    std::fs::write(&bad_path, bad.to_string()).unwrap();
+    let (code, report, _) = parts(&argus([
+        "verify".as_ref(),
+        s.as_os_str(),
+        bad_path.as_os_str(),
+    ]));
+    assert_eq!(code, 1, "{report}");
+    assert!(report.contains("angle of view"), "{report}");
+
+    // A 2D position in a 3D plan is bad input.
+    bad["cameras"][0]["position"] = serde_json::json!([1.0, 2.0]);
+    std::fs::write(&bad_path, bad.to_string()).unwrap();
+    let (code, _, err) = parts(&argus([
+        "verify".as_ref(),
+        s.as_os_str(),
+        bad_path.as_os_str(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("cameras[0].position") && err.contains("[x, y, z]"),
+        "{err}"
+    );
+}
+
+#[test]
+fn plaza_plans_are_identical_with_one_or_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("plaza-3d.json");
+    let (a, b) = (dir.path().join("a.json"), dir.path().join("b.json"));
+    assert_eq!(plan(&s, &a, &["--threads", "1"]).0, 0);
+    assert_eq!(plan(&s, &b, &["--threads", "2"]).0, 0);
+    assert_eq!(std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+}
+
+#[test]
+fn altitude_options_restrict_the_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("plaza-3d.json");
+    let out = dir.path().join("p.json");
+    let (code, err) = plan(&s, &out, &["--altitudes", "6"]);
+    assert_eq!(code, 0, "{err}");
+    for c in read(&out)["cameras"].as_array().unwrap() {
+        assert_eq!(c["position"][2], 6.0, "{c}");
+    }
+    let (code, err) = plan(
+        &s,
+        &out,
+        &["--altitudes", "8:12:2", "--preferred-altitude", "12"],
+    );
+    assert_eq!(code, 0, "{err}");
+    for c in read(&out)["cameras"].as_array().unwrap() {
+        let z = c["position"][2].as_f64().unwrap();
+        assert!([8.0, 10.0, 12.0].contains(&z), "{c}");
+    }
+    let (code, err) = plan(&s, &out, &["--altitudes", "5:2:1"]);
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn methods_must_match_the_scenario_kind() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p.json");
+    let (code, err) = plan(&dataset("plaza-3d.json"), &out, &["--method", "bcpf"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--method slice"), "{err}");
+    let (code, err) = plan(&dataset("courtyard.json"), &out, &["--method", "slice"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no target or obstacle has a height"), "{err}");
+    assert!(!out.exists(), "nothing written");
+}
+
+#[test]
+fn three_d_fields_are_validated() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            r#"{"id": "p", "a": [0, 0], "b": [1, 0], "height": -1}"#,
+            "",
+            "targets[0].height",
+            "must be positive",
+        ),
+        (
+            r#"{"id": "p", "a": [0, 0], "b": [1, 0], "base": 1}"#,
+            "",
+            "targets[0].base",
+            "needs a height",
+        ),
+        (
+            r#"{"id": "p", "a": [0, 0], "b": [1, 0]}"#,
+            r#", "obstacles": [{"id": "w", "points": [[0, 2], [1, 2]], "height": 2}]"#,
+            "targets[0].height",
+            "every target needs one",
+        ),
+        (
+            r#"{"id": "p", "a": [0, 0], "b": [1, 0], "height": 1}"#,
+            r#", "altitudes": {"min": 5, "max": 2, "step": 1}"#,
+            "altitudes.max",
+            "must not be below min",
+        ),
+        (
+            r#"{"id": "p", "a": [0, 0], "b": [1, 0], "height": 1}"#,
+            r#", "altitudes": {"min": 0, "max": 2, "step": 0}"#,
+            "altitudes.step",
+            "must be positive",
+        ),
+    ];
+    for (k, (target, extra, path, message)) in cases.iter().enumerate() {
+        let text = format!(
+            r#"{{"format": "argus-scenario/1", "camera": {{"aov_deg": 90, "r_max": 25}}, "targets": [{target}]{extra}}}"#
+        );
+        let f = dir.path().join(format!("s{k}.json"));
+        std::fs::write(&f, text).unwrap();
+        let out = dir.path().join("p.json");
+        let (code, err) = plan(&f, &out, &[]);
+        assert_eq!(code, 2, "case {k}: {err}");
+        assert!(
+            err.contains(path) && err.contains(message),
+            "case {k}: {err}"
+        );
+        assert!(!out.exists());
+    }
+    let camera_cases = [
+        (
+            r#""aov_deg": 200, "r_max": 25"#,
+            "camera.aov_deg",
+            "pinhole",
+        ),
+        (
+            r#""aov_deg": 90, "r_max": 25, "vertical_aov_deg": 180"#,
+            "camera.vertical_aov_deg",
+            "(0, 180)",
+        ),
+        (
+            r#""aov_deg": 90, "r_max": 25, "tilt_min_deg": 10, "tilt_max_deg": 0"#,
+            "camera.tilt_min_deg",
+            "must not exceed",
+        ),
+        (
+            r#""aov_deg": 90, "r_max": 25, "max_elevation_deg": 95"#,
+            "camera.max_elevation_deg",
+            "(0, 90]",
+        ),
+    ];
+    for (k, (camera, path, message)) in camera_cases.iter().enumerate() {
+        let text = format!(
+            r#"{{"format": "argus-scenario/1", "camera": {{{camera}}}, "targets": [{{"id": "p", "a": [0, 0], "b": [1, 0], "height": 1}}]}}"#
+        );
+        let f = dir.path().join(format!("c{k}.json"));
+        std::fs::write(&f, text).unwrap();
+        let (code, err) = plan(&f, &dir.path().join("p.json"), &[]);
+        assert_eq!(code, 2, "camera case {k}: {err}");
+        assert!(
+            err.contains(path) && err.contains(message),
+            "camera case {k}: {err}"
+        );
+    }
+}
+
+#[test]
+fn generate_plaza_reproduces_the_shipped_dataset() {
+    let (code, out, err) = parts(&argus(["generate", "--plaza", "--seed", "1"]));
+    assert_eq!(code, 0, "{err}");
+    let shipped = std::fs::read_to_string(dataset("plaza-3d.json")).unwrap();
+    assert_eq!(out, shipped);
+    let (code, _, err) = parts(&argus([
+        "generate", "--plaza", "--seed", "1", "--width", "10",
+    ]));
+    assert_eq!(code, 2);
+    assert!(err.contains("cannot place everything apart"), "{err}");
+}
