@@ -3,8 +3,10 @@
 //! (seed 1 is that file).
 //!
 //! ```text
-//! cargo run --release -p argus-3d --example altitudes [SEEDS]
+//! cargo run --release -p argus-3d --example altitudes [SEEDS] [uniform]
 //! ```
+//!
+//! With `uniform`, people are spread over the plaza instead of standing in groups.
 
 use argus_3d::generate::{plaza, PlazaOptions};
 use argus_3d::{plan, Options};
@@ -26,12 +28,17 @@ fn main() {
         .nth(1)
         .map(|a| a.parse().expect("SEEDS is a number"))
         .unwrap_or(10);
+    let groups = match std::env::args().nth(2).as_deref() {
+        Some("uniform") => 0,
+        _ => PlazaOptions::default().groups,
+    };
     println!("| seed | band 2–20 m | best single altitude | fixed 10 m | 3D at 1.8 m | 2D model |");
     println!("|---|---|---|---|---|---|");
     let mut totals = [0usize; 5];
     for seed in 1..=seeds {
         let file = plaza(&PlazaOptions {
             seed,
+            groups,
             ..Default::default()
         })
         .expect("the default plaza fits");
