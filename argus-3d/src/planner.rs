@@ -6,14 +6,16 @@ use crate::coverage::{Coverage3, Pose3};
 use crate::scene::Rect;
 use crate::slice::ranges;
 use crate::sweep::{sweep, Configuration3};
+use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
 use argus_core::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use argus_core::geometry::normalize_signed;
+use argus_core::planner::{failure_key, tally};
 use argus_core::set_cover::{greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
 use glam::DVec3;
 use rayon::prelude::*;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 
 /// The method name written to plan files.
 pub const METHOD: &str = "slice";
@@ -27,6 +29,9 @@ pub struct Options {
     pub eps_r: Option<f64>,
     /// Record the planning time in `stats.seconds`.
     pub timings: bool,
+    /// How far inside every limit candidates and poses are placed, so that a drone a little
+    /// off its planned pose still covers its targets.
+    pub margin: Margin,
 }
 
 impl Default for Options {
@@ -35,6 +40,59 @@ impl Default for Options {
             eps_a: 0.1,
             eps_r: None,
             timings: false,
+            margin: Margin::default(),
+        }
+    }
+}
+
+/// A planning margin: candidates are sampled on the slice BCPFs of a camera whose range is
+/// narrowed by `length_m` at both ends and whose angle limits (φ, elevation, gimbal) by
+/// `angle`, and the sweep fits targets into angles of view narrowed by `angle` on every side.
+/// Coverage itself is always the exact predicate with the real limits; the margin only keeps
+/// the chosen poses away from them. The BCPF sampling of the paper puts candidates on the
+/// field's boundary, where a millimetre off loses the target: a simulated drone showed it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Margin {
+    /// Metres (default 0.1).
+    pub length_m: f64,
+    /// Radians (default 1°).
+    pub angle: f64,
+}
+
+impl Default for Margin {
+    fn default() -> Self {
+        Margin {
+            length_m: 0.1,
+            angle: 1f64.to_radians(),
+        }
+    }
+}
+
+impl Margin {
+    /// No margin: poses on the limits, as the paper's sampling has them.
+    pub const NONE: Margin = Margin {
+        length_m: 0.0,
+        angle: 0.0,
+    };
+
+    /// `camera` with every limit moved inwards by the margin (never past the middle of its
+    /// range).
+    pub fn narrow(&self, camera: &Camera) -> Camera {
+        let (m, a) = (self.length_m, self.angle);
+        let half = (camera.r_max - camera.r_min) * 0.5;
+        Camera {
+            r_min: if camera.r_min > 0.0 {
+                camera.r_min + m.min(half)
+            } else {
+                0.0
+            },
+            r_max: camera.r_max - m.min(half),
+            max_view_angle: (camera.max_view_angle - a).max(camera.max_view_angle * 0.5),
+            max_elevation: (camera.max_elevation - a).max(camera.max_elevation * 0.5),
+            aov: (camera.aov - 2.0 * a).max(camera.aov * 0.5),
+            vertical_aov: (camera.vertical_aov - 2.0 * a).max(camera.vertical_aov * 0.5),
+            tilt_min: camera.tilt_min + a.min((camera.tilt_max - camera.tilt_min) * 0.5),
+            tilt_max: camera.tilt_max - a.min((camera.tilt_max - camera.tilt_min) * 0.5),
         }
     }
 }
@@ -103,10 +161,11 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
     }
     let started = std::time::Instant::now();
     let coverage = Coverage3::new(scenario);
+    let view = options.margin.narrow(&scenario.camera);
     let candidates = candidates(&coverage, options);
     let configurations: Vec<Configuration3> = candidates
         .par_iter()
-        .flat_map_iter(|c| sweep(&coverage, c.position))
+        .flat_map_iter(|c| sweep(&coverage, &view, c.position))
         .collect();
     let swept = configurations.len();
     let kept = merge(&coverage, configurations);
@@ -127,7 +186,7 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
     }
     let cameras = chosen
         .par_iter()
-        .map(|&i| optimise(&coverage, &kept[i]))
+        .map(|&i| optimise(&coverage, &view, &kept[i]))
         .collect::<Vec<_>>()
         .into_iter()
         .enumerate()
@@ -169,6 +228,7 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
 /// horizontal ranges, in (altitude, target) order.
 pub fn candidates(coverage: &Coverage3<'_>, options: &Options) -> Vec<Candidate3> {
     let scenario = coverage.scenario();
+    let camera = options.margin.narrow(&scenario.camera);
     let levels = scenario.altitudes.levels();
     let jobs: Vec<(f64, usize)> = levels
         .iter()
@@ -178,7 +238,7 @@ pub fn candidates(coverage: &Coverage3<'_>, options: &Options) -> Vec<Candidate3
         .par_iter()
         .map(|&(h, t)| {
             let rect = &coverage.scene().features[t];
-            let Some(cam) = slice_camera(&scenario.camera, rect, h) else {
+            let Some(cam) = slice_camera(&camera, rect, h) else {
                 return Vec::new();
             };
             let sampling = BcpfSampling {
@@ -256,11 +316,19 @@ fn merge(coverage: &Coverage3<'_>, configurations: Vec<Configuration3>) -> Vec<C
 
 /// Pan-tilt optimisation of a chosen camera: move the optical axis towards the direction that
 /// best centres the covered targets (the mean of the unit vectors to their centres, within the
-/// gimbal's limits), as far as every covered target stays fully covered, halving the step
-/// until it does.
-fn optimise(coverage: &Coverage3<'_>, c: &Configuration3) -> Configuration3 {
-    let cam = &coverage.scenario().camera;
+/// gimbal's limits), as far as every covered target stays fully covered with no less frame
+/// margin than before or than `view` asks, halving the step until it does.
+fn optimise(coverage: &Coverage3<'_>, view: &Camera, c: &Configuration3) -> Configuration3 {
+    let cam = view;
     let p = c.position;
+    let worst = |pose: &Pose3| {
+        c.covers
+            .iter()
+            .map(|&t| coverage.frame_excess(pose, &coverage.scene().features[t as usize]))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let margin = (coverage.scenario().camera.aov - view.aov) * 0.5;
+    let allowed = worst(&c.pose()).max(-margin);
     let mean: DVec3 = c
         .covers
         .iter()
@@ -276,10 +344,10 @@ fn optimise(coverage: &Coverage3<'_>, c: &Configuration3) -> Configuration3 {
         let pan_deg = normalize_signed(c.pan_deg.to_radians() + goal.0 * step).to_degrees();
         let tilt_deg = (c.tilt_deg.to_radians() + goal.1 * step).to_degrees();
         let pose = Pose3::from_degrees(p, pan_deg, tilt_deg);
-        let ok = c
-            .covers
-            .iter()
-            .all(|&t| coverage.check(&pose, t as usize).is_ok());
+        let ok = worst(&pose) <= allowed
+            && c.covers
+                .iter()
+                .all(|&t| coverage.check(&pose, t as usize).is_ok());
         let deviation = coverage.deviation(&pose, &c.covers);
         if ok && deviation < c.deviation {
             return Configuration3 {
@@ -314,34 +382,32 @@ pub fn explain_uncoverable(
             cam.max_elevation.to_degrees()
         );
     }
-    let mut tally: BTreeMap<String, usize> = BTreeMap::new();
-    let mut total = 0;
-    for c in candidates.iter().filter(|c| c.source == t) {
-        total += 1;
-        let aim = Pose3::looking_at(c.position, rect.centre());
-        let pose = Pose3 {
-            tilt: aim.tilt.clamp(cam.tilt_min, cam.tilt_max),
-            ..aim
-        };
-        let key = match coverage.check(&pose, t) {
-            Ok(()) => "covered alone but not with the sweep's pan and tilt".to_string(),
-            Err(
-                f @ (argus_core::Failure::Occluded { .. }
-                | argus_core::Failure::InsideObstacle { .. }),
-            ) => f.describe(scenario),
-            Err(f) => f.condition().to_string(),
-        };
-        *tally.entry(key).or_default() += 1;
-    }
-    let mut counts: Vec<(String, usize)> = tally.into_iter().collect();
-    counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
-    let listed: Vec<String> = counts
+    let keys: Vec<String> = candidates
         .iter()
-        .take(3)
-        .map(|(k, n)| format!("{k} ({n})"))
+        .filter(|c| c.source == t)
+        .map(|c| {
+            let aim = Pose3::looking_at(c.position, rect.centre());
+            let pose = Pose3 {
+                tilt: aim.tilt.clamp(cam.tilt_min, cam.tilt_max),
+                ..aim
+            };
+            match coverage.check(&pose, t) {
+                Ok(()) => "seen alone, but not with the sweep's pan and tilt".to_string(),
+                Err(f) => failure_key(&f, scenario),
+            }
+        })
         .collect();
+    if keys.is_empty() {
+        let field = Bcpf::new(&scenario.targets[t], cam);
+        let why = field
+            .axis_interval()
+            .err()
+            .map_or("no candidate", |e| e.reason());
+        return format!("no slice has a candidate for it: {why}");
+    }
     format!(
-        "no sampled location on its slices' BCPFs sees all of it ({total} tried): {}",
-        listed.join(", ")
+        "no sampled location on its slices' BCPFs sees all of it ({} tried): {}",
+        keys.len(),
+        tally(keys)
     )
 }

@@ -16,7 +16,7 @@ use crate::coverage::{Coverage3, Pose3};
 use crate::slice::shadowed;
 use argus_core::geometry::{normalize_pos, normalize_signed, polar};
 use argus_core::sweep::arc_cliques;
-use argus_core::Occluder;
+use argus_core::{Camera, Occluder};
 use glam::DVec3;
 
 /// A 3D camera configuration: where, which way, and the targets it covers.
@@ -53,8 +53,10 @@ struct Visible {
 }
 
 /// All configurations at `p` found by the pan-tilt sweep, in sweep order. Occlusion is judged
-/// by the slice (conservative); the exact check of [`Coverage3::check`] is the caller's.
-pub fn sweep(coverage: &Coverage3<'_>, p: DVec3) -> Vec<Configuration3> {
+/// by the slice; the exact check of [`Coverage3::check`] is the caller's. Pan arcs and tilt
+/// intervals are those of `view`, the scenario's camera or one narrowed by a planning margin
+/// ([`crate::planner::Margin`]).
+pub fn sweep(coverage: &Coverage3<'_>, view: &Camera, p: DVec3) -> Vec<Configuration3> {
     let scene = coverage.scene();
     if scene.inside_obstacle(p).is_some() {
         return Vec::new();
@@ -78,7 +80,7 @@ pub fn sweep(coverage: &Coverage3<'_>, p: DVec3) -> Vec<Configuration3> {
                     || !shadowed(p.truncate(), p.z, feature, &wall.rect, eps)
             })
         })
-        .filter_map(|t| visible(coverage, p, t))
+        .filter_map(|t| visible(coverage, view, p, t))
         .collect();
     let arcs: Vec<(f64, f64)> = visible.iter().map(|v| v.pan).collect();
     let mut out = Vec::new();
@@ -108,9 +110,8 @@ pub fn sweep(coverage: &Coverage3<'_>, p: DVec3) -> Vec<Configuration3> {
     out
 }
 
-/// Target `t`'s pan arc and tilt interval from `p`, if the angles of view can hold it.
-fn visible(coverage: &Coverage3<'_>, p: DVec3, t: usize) -> Option<Visible> {
-    let cam = &coverage.scenario().camera;
+/// Target `t`'s pan arc and tilt interval from `p`, if the angles of view of `cam` can hold it.
+fn visible(coverage: &Coverage3<'_>, cam: &Camera, p: DVec3, t: usize) -> Option<Visible> {
     let r = &coverage.scene().features[t];
     let (da, db) = (r.a - p.truncate(), r.b - p.truncate());
     let width = da.angle_to(db).abs();

@@ -309,10 +309,8 @@ pub fn explain_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t:
     if let Err(empty) = field.axis_interval() {
         return empty.reason().to_string();
     }
-    let mut tally: BTreeMap<String, usize> = BTreeMap::new();
-    let mut total = 0;
+    let mut keys = Vec::new();
     for c in candidates.iter().filter(|c| c.source == Some(t)) {
-        total += 1;
         let p = c.position;
         let failure = match coverage.inside_obstacle(p) {
             Some(obstacle) => Failure::InsideObstacle { obstacle },
@@ -321,22 +319,42 @@ pub fn explain_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t:
                 Ok(_) => Failure::OutsideView { excess: 0.0 },
             },
         };
-        // Name the obstacle or target when there is one; otherwise the condition alone.
-        let key = match failure {
-            Failure::Occluded { .. } | Failure::InsideObstacle { .. } => failure.describe(scenario),
-            other => other.condition().to_string(),
-        };
-        *tally.entry(key).or_default() += 1;
+        keys.push(failure_key(&failure, scenario));
     }
-    let mut counts: Vec<(String, usize)> = tally.into_iter().collect();
+    format!(
+        "no sampled location in its BCPF sees all of it ({} tried): {}",
+        keys.len(),
+        tally(keys)
+    )
+}
+
+/// How a failure is tallied when explaining an uncoverable target: the obstacle or target by
+/// name when there is one, otherwise the condition alone.
+pub fn failure_key(failure: &Failure, scenario: &Scenario) -> String {
+    match failure {
+        Failure::Occluded { .. } | Failure::InsideObstacle { .. } => failure.describe(scenario),
+        other => other.condition().to_string(),
+    }
+}
+
+/// The three most frequent keys with their counts, most frequent first (ties by name):
+/// `occluded by obstacle w1 (12), range (3)`.
+///
+/// ```
+/// let keys = ["range", "facing", "range"].map(String::from);
+/// assert_eq!(argus_core::planner::tally(keys), "range (2), facing (1)");
+/// ```
+pub fn tally(keys: impl IntoIterator<Item = String>) -> String {
+    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
+    for k in keys {
+        *counts.entry(k).or_default() += 1;
+    }
+    let mut counts: Vec<(String, usize)> = counts.into_iter().collect();
     counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
-    let listed: Vec<String> = counts
+    counts
         .iter()
         .take(3)
         .map(|(k, n)| format!("{k} ({n})"))
-        .collect();
-    format!(
-        "no sampled location in its BCPF sees all of it ({total} tried): {}",
-        listed.join(", ")
-    )
+        .collect::<Vec<_>>()
+        .join(", ")
 }

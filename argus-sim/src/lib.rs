@@ -1,4 +1,20 @@
-//! Drone simulation (to come): rapier3d quadrotors that fly the fleet's routes and report
-//! what their cameras actually covered.
+//! Argus in flight: a rapier3d quadrotor fleet that flies a plan's routes, from take-off to
+//! landing, and checks every shot with the coverage predicate from the pose it actually had.
 //!
-//! This crate holds no code yet; see the project's issue tracker for its design.
+//! - [`vehicle`]: the quadrotor's parameters (AR.Drone-2.0-like defaults), rotor mixing, motor
+//!   lag, and a momentum-theory power model calibrated to the paper's 61.125 W hover;
+//! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
+//!   saturation;
+//! - [`mission`]: each drone's tasks: climb-over paths, captures, landing;
+//! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy.
+//!
+//! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
+
+pub mod controller;
+pub mod mission;
+pub mod simulate;
+pub mod vehicle;
+
+pub use controller::Gains;
+pub use simulate::{simulate, Capture, Event, Sample, SimOptions, SimReport};
+pub use vehicle::Vehicle;

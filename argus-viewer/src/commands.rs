@@ -89,6 +89,7 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
             eps_a: args.options.eps_a,
             eps_r: args.options.eps_r,
             timings: args.options.timings,
+            ..Default::default()
         };
         let plan = argus_3d::plan(&scenario, &options).map_err(CliError::input)?;
         (plan, None)
@@ -258,4 +259,152 @@ fn write_or_print(path: Option<&Path>, text: String, out: &mut Output) -> Result
             Ok(())
         }
     }
+}
+
+/// Arguments of `argus simulate`.
+#[derive(Debug, Clone)]
+pub struct SimulateArgs {
+    /// Scenario file.
+    pub scenario: PathBuf,
+    /// Fleet size (overrides the scenario's).
+    pub drones: Option<usize>,
+    /// Simulated time limit, s.
+    pub duration_s: f64,
+    /// Cruise speed (overrides the scenario's).
+    pub speed_mps: Option<f64>,
+    /// Seed of the routing search.
+    pub seed: u64,
+    /// Where to write the routed plan, if anywhere.
+    pub output: Option<PathBuf>,
+    /// Where the recording goes.
+    pub recording: Option<(Sink, RecordOptions)>,
+}
+
+/// `argus simulate`: plan, route, fly, summarise; record if asked.
+pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
+    if !(args.duration_s > 0.0 && args.duration_s.is_finite()) {
+        return Err(CliError::input(format!(
+            "--duration {}: expected a positive number of seconds",
+            args.duration_s
+        )));
+    }
+    let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    let started = Instant::now();
+    let mut plan = if scenario.is_3d() {
+        argus_3d::plan(&scenario, &argus_3d::Options::default()).map_err(CliError::input)?
+    } else {
+        argus_core::plan(&scenario, &PlanOptions::default()).map_err(CliError::input)?
+    };
+    let mut fleet = match &scenario.fleet {
+        Some(f) => f.clone(),
+        None => Fleet {
+            dwell_s: 1.0,
+            altitude: 2.0,
+            ..Fleet::with_drones(3)
+        },
+    };
+    if let Some(k) = args.drones {
+        fleet.drones = k;
+    }
+    if let Some(v) = args.speed_mps {
+        if !(v > 0.0 && v.is_finite()) {
+            return Err(CliError::input(format!(
+                "--speed {v}: expected a positive speed"
+            )));
+        }
+        fleet.speed_mps = v;
+    }
+    if fleet.drones == 0 {
+        return Err(CliError::input("--drones 0: at least one drone is needed"));
+    }
+    let routing = crate::fleet::route_plan(&mut plan, &fleet, args.seed)?;
+    let planned_ms = started.elapsed().as_secs_f64() * 1e3;
+    let options = argus_sim::SimOptions {
+        duration_s: args.duration_s,
+        speed_mps: fleet.speed_mps,
+        yaw_rate: fleet.yaw_rate,
+        altitude: fleet.altitude,
+        dwell_s: fleet.dwell_s,
+        depot: fleet.depot,
+        ..Default::default()
+    };
+    let flown = Instant::now();
+    let report = argus_sim::simulate(&scenario, &plan, &options).map_err(CliError::input)?;
+    let wall = flown.elapsed().as_secs_f64();
+    let mut out = Output {
+        stderr: format!(
+            "{}: {} cameras for {} targets ({} uncoverable); {:.0} ms\n{routing}",
+            plan.method,
+            plan.cameras.len(),
+            scenario.targets.len(),
+            plan.uncoverable.len(),
+            planned_ms
+        ),
+        ..Output::default()
+    };
+    out.stderr
+        .push_str(&sim_summary(&scenario, &plan, &report, wall));
+    if let Some((sink, options)) = &args.recording {
+        let t0 = Instant::now();
+        let verification = check(&scenario, &plan);
+        let rec = Recording::open(sink, &scenario.name, *options)?;
+        rec.scenario(&scenario, Some(&verification))?;
+        rec.plan(&scenario, &plan, &verification, Some(fleet.depot))?;
+        rec.simulation(&scenario, &plan, &report)?;
+        rec.finish()?;
+        out.stderr.push_str(&format!(
+            "recording: {} in {:.1} ms\n",
+            describe(sink),
+            t0.elapsed().as_secs_f64() * 1e3
+        ));
+    }
+    if let Some(path) = &args.output {
+        write_or_print(Some(path), to_json(&plan), &mut out)?;
+    }
+    let ok = report.completed
+        && report.collisions.is_empty()
+        && report.captures.len() == plan.cameras.len();
+    out.code = if ok { 0 } else { 1 };
+    Ok(out)
+}
+
+/// The end-of-run summary: viewpoints, targets, collisions, energy, tracking, speed.
+fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64) -> String {
+    let mut text = format!(
+        "simulated {:.1} s in {:.2} s ({:.0}× real time){}\n",
+        r.duration_s,
+        wall_s,
+        r.duration_s / wall_s.max(1e-9),
+        if r.completed {
+            ""
+        } else {
+            ": time ran out before every drone landed"
+        }
+    );
+    let coverable = s.targets.len() - plan.uncoverable.len();
+    text.push_str(&format!(
+        "viewpoints visited: {} of {}; targets captured (checked from the actual poses): {} of {}; collisions: {}\n",
+        r.captures.len(),
+        plan.cameras.len(),
+        r.captured().len(),
+        coverable,
+        r.collisions.len()
+    ));
+    text.push_str(&format!(
+        "position error at capture: {:.3} m RMS\n",
+        r.position_rms_m()
+    ));
+    for (k, e) in r.energy_j.iter().enumerate() {
+        let table = plan.routes.get(k).map_or(0.0, |route| route.energy_j);
+        text.push_str(&format!(
+            "  d{}: {:.0} J simulated, {:.0} J by the Table 2 estimate\n",
+            k + 1,
+            e,
+            table
+        ));
+    }
+    for (k, what) in &r.collisions {
+        text.push_str(&format!("  COLLISION: d{} hit {what}\n", k + 1));
+    }
+    text
 }

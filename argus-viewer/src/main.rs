@@ -82,6 +82,34 @@ enum Command {
         #[command(flatten)]
         record: RecordArgs,
     },
+    /// Plan, route a fleet, and fly it in a physics simulation (rapier3d quadrotors); every
+    /// shot is checked with the coverage predicate from the pose the drone actually had.
+    #[command(
+        after_help = "Example:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  rerun plaza-sim.rrd"
+    )]
+    Simulate {
+        /// Scenario file (argus-scenario/1 JSON).
+        scenario: PathBuf,
+        /// Drones in the fleet (overrides the scenario's fleet.drones) [default: the
+        /// scenario's, else 3].
+        #[arg(long, value_name = "K")]
+        drones: Option<usize>,
+        /// Stop after this much simulated time, seconds.
+        #[arg(long, default_value_t = 3600.0, value_name = "S")]
+        duration: f64,
+        /// Cruise speed, m/s [default: the scenario's fleet.speed_mps, else 1, the speed of
+        /// the paper's Table 2 energy figures].
+        #[arg(long, value_name = "M/S")]
+        speed: Option<f64>,
+        /// Seed of the routing search.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        seed: u64,
+        /// Write the plan, with its routes, here too.
+        #[arg(short, long, value_name = "PLAN")]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        record: RecordArgs,
+    },
     /// Record a scenario, and optionally a plan, for the Rerun viewer, without planning.
     #[command(
         after_help = "Example:\n  argus view datasets/courtyard.json courtyard.plan.json --rrd courtyard.rrd\n  rerun courtyard.rrd"
@@ -221,6 +249,7 @@ impl RecordArgs {
     fn sink(&self) -> Option<(Sink, RecordOptions)> {
         let options = RecordOptions {
             debug_geometry: self.debug_geometry,
+            simulation: false,
         };
         let sink = match (&self.rrd, self.spawn, &self.connect) {
             (Some(p), _, _) => Sink::File(p.clone()),
@@ -325,6 +354,31 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             )),
         },
         Command::Verify { scenario, plan } => commands::verify(&scenario, &plan),
+        Command::Simulate {
+            scenario,
+            drones,
+            duration,
+            speed,
+            seed,
+            output,
+            record,
+        } => commands::simulate(&commands::SimulateArgs {
+            scenario,
+            drones,
+            duration_s: duration,
+            speed_mps: speed,
+            seed,
+            output,
+            recording: record.sink().map(|(sink, o)| {
+                (
+                    sink,
+                    RecordOptions {
+                        simulation: true,
+                        ..o
+                    },
+                )
+            }),
+        }),
         Command::Generate {
             targets,
             plaza: true,

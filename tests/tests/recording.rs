@@ -251,10 +251,62 @@ fn plaza_recording_puts_cameras_at_their_altitude() {
             .collect();
         let pos = positions(&entities[&format!("/world/cameras/{id}")]);
         assert_eq!(pos, vec![[want[0], want[1], want[2]]], "{id}");
-        assert!(entities.contains_key(&format!("/world/cameras/{id}/fov")));
+        let view = &entities[&format!("/world/cameras/{id}/view")];
+        assert!(has_component(view, "Pinhole:image_from_camera"), "{id}");
+        assert!(has_component(view, "Transform3D:translation"), "{id}");
     }
     // Buildings are drawn with their walls: footprint, roof outline and vertical edges.
     let building = &entities["/world/obstacles/building1"];
     assert!(has_component(building, "LineStrips3D:strips"));
+    let solid = &entities["/world/obstacles/building1/solid"];
+    assert!(has_component(solid, "Mesh3D:triangle_indices"));
     assert_eq!(plan["routes"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn simulation_flies_plaza_and_records_every_drone() {
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = rrd_dir().join("plaza-3d-sim.rrd");
+    let plan_path = dir.path().join("p.json");
+    let s = dataset("plaza-3d.json");
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        s.as_os_str(),
+        "--drones=3".as_ref(),
+        "--speed=4".as_ref(),
+        "--rrd".as_ref(),
+        rrd.as_os_str(),
+        "-o".as_ref(),
+        plan_path.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    let plan = read_json(&plan_path);
+    let n = plan["cameras"].as_array().unwrap().len();
+    assert!(
+        err.contains(&format!("viewpoints visited: {n} of {n}")),
+        "{err}"
+    );
+    assert!(
+        err.contains("targets captured (checked from the actual poses): 40 of 40"),
+        "{err}"
+    );
+    assert!(err.contains("collisions: 0"), "{err}");
+    let entities = decode(&rrd);
+    for d in ["d1", "d2", "d3"] {
+        let pose = &entities[&format!("/world/drones/{d}")];
+        assert!(has_component(pose, "Transform3D:translation"), "{d}");
+        let rows: usize = pose.iter().map(|c| c.num_rows()).sum();
+        assert!(rows > 100, "{d}: {rows} samples");
+        assert!(has_component(
+            &entities[&format!("/world/drones/{d}/camera")],
+            "Pinhole:image_from_camera"
+        ));
+        assert!(has_component(
+            &entities[&format!("/drones/{d}/energy_j")],
+            "Scalars:scalars"
+        ));
+    }
+    let events: usize = entities["/events"].iter().map(|c| c.num_rows()).sum();
+    // Take-off, landing, and an arrival and a capture per camera, at least.
+    assert!(events >= 2 * 3 + 2 * n, "{events} events");
 }

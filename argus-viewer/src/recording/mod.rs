@@ -2,14 +2,17 @@
 //!
 //! [`Recording::open`] picks the sink (a `.rrd` file written atomically, a spawned viewer, or a
 //! running viewer at a gRPC URL) and sends the blueprint; [`Recording::scenario`],
-//! [`Recording::planner`] and [`Recording::plan`] log the parts. Entity paths are in [`paths`].
+//! [`Recording::planner`], [`Recording::plan`] and [`Recording::simulation`] log the parts. Entity paths are in [`paths`].
 //! Everything is in the scenario's ENU frame, metres, z up; 2D scenes lie in z = 0.
 
 pub mod paths;
 mod plan;
 mod planner;
 mod scene;
+mod sim;
 mod style;
+
+pub use sim::SIM_TIME;
 
 use crate::CliError;
 use std::path::{Path, PathBuf};
@@ -30,6 +33,8 @@ pub enum Sink {
 pub struct Options {
     /// Also draw each target's AOV circle.
     pub debug_geometry: bool,
+    /// Lay the viewer out for a simulation run (drone time series, event log, `sim_time`).
+    pub simulation: bool,
 }
 
 /// An open recording.
@@ -45,7 +50,7 @@ impl Recording {
     pub fn open(sink: &Sink, name: &str, options: Options) -> Result<Recording, CliError> {
         let builder = rerun::RecordingStreamBuilder::new("argus")
             .recording_name(name)
-            .with_blueprint(style::blueprint());
+            .with_blueprint(style::blueprint(options.simulation));
         let fail = |what: &str, e: &dyn std::fmt::Display| CliError {
             code: 2,
             message: format!("{what}: {e}"),

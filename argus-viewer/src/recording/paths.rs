@@ -15,6 +15,15 @@
 //! planner/greedy/newly_covered  the targets it newly covers
 //! planner/uncovered             targets still uncovered (scalar, per greedy_step)
 //! stats                         run statistics (markdown)
+//! world/drones/<d>              simulated drone pose (sim_time), body box
+//! world/drones/<d>/camera       its camera: gimbal orientation and pinhole
+//! world/drones/<d>/velocity     velocity arrow
+//! world/drones/<d>/setpoint     the controller's commanded position
+//! world/targets/<id>/captured   marker from the first shot that covered it (sim_time)
+//! drones/<d>/thrust/r0…r3       rotor thrusts, N
+//! drones/<d>/energy_j           energy spent, J
+//! drones/<d>/tracking_error_m   distance from the setpoint, m
+//! events                        mission events: takeoff, arrive, capture, land, collision
 //! ```
 
 /// Everything spatial.
@@ -35,6 +44,23 @@ pub const GREEDY_NEW: &str = "planner/greedy/newly_covered";
 pub const UNCOVERED: &str = "planner/uncovered";
 /// The depot.
 pub const DEPOT: &str = "world/depot";
+/// Mission events of a simulation.
+pub const EVENTS: &str = "events";
+
+/// `world/drones/<drone>`.
+pub fn drone(id: &str) -> String {
+    format!("world/drones/{id}")
+}
+
+/// `world/drones/<drone>/<part>`.
+pub fn drone_part(id: &str, part: &str) -> String {
+    format!("world/drones/{id}/{part}")
+}
+
+/// `drones/<drone>`: a drone's time series.
+pub fn series(id: &str) -> String {
+    format!("drones/{id}")
+}
 
 /// `world/targets/<id>`.
 pub fn target(id: &str) -> String {

@@ -98,8 +98,9 @@ impl Recording {
     }
 }
 
-/// A 3D camera: its frustum out to the farthest target it covers, and sightlines to the centres
-/// of the targets it covers.
+/// A 3D camera: a Transform3D and Pinhole at `<camera>/view`, so the viewer draws its frustum
+/// (out to the farthest target it covers) and can look through it; sightlines to the centres of
+/// the targets it covers.
 fn frustum(
     rec: &rerun::RecordingStream,
     path: &str,
@@ -124,20 +125,20 @@ fn frustum(
     let forward = glam::DVec3::new(cb * ca, cb * sa, sb);
     let right = glam::DVec3::new(sa, -ca, 0.0);
     let up = right.cross(forward);
-    let (th, tv) = (
-        (s.camera.aov * 0.5).tan(),
-        (s.camera.vertical_aov * 0.5).tan(),
-    );
     let f32s = |v: glam::DVec3| v.as_vec3().to_array();
-    let corners: Vec<[f32; 3]> = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
-        .iter()
-        .map(|&(x, y)| f32s(p + (forward + right * (x * th) + up * (y * tv)) * reach))
-        .collect();
-    let mut strips: Vec<Vec<[f32; 3]>> = corners.iter().map(|c| vec![f32s(p), *c]).collect();
-    strips.push([&corners[..], &corners[..1]].concat());
+    // Columns: the camera's right, down and forward axes (RDF) in the world.
+    let axes = [f32s(right), f32s(-up), f32s(forward)];
+    let aspect = (s.camera.aov * 0.5).tan() / (s.camera.vertical_aov * 0.5).tan();
     rec.log_static(
-        format!("{path}/fov"),
-        &rerun::LineStrips3D::new(strips).with_colors([style::FOV]),
+        format!("{path}/view"),
+        &rerun::Transform3D::from_translation_mat3x3(f32s(p), axes),
+    )
+    .map_err(log_err)?;
+    rec.log_static(
+        format!("{path}/view"),
+        &rerun::Pinhole::from_fov_and_aspect_ratio(s.camera.vertical_aov as f32, aspect as f32)
+            .with_camera_xyz(rerun::components::ViewCoordinates::RDF)
+            .with_image_plane_distance(reach as f32),
     )
     .map_err(log_err)?;
     let lines: Vec<[[f32; 3]; 2]> = centres.iter().map(|c| [f32s(p), f32s(*c)]).collect();

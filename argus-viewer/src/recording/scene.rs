@@ -67,6 +67,10 @@ impl Recording {
                 strips.push(strips[0].iter().map(|p| [p[0], p[1], h as f32]).collect());
                 strips.extend(o.points.iter().map(|p| vec![p3(*p), at(*p, h)]));
             }
+            if let Some(h) = o.height {
+                rec.log_static(format!("{}/solid", paths::obstacle(&o.id)), &solid(o, h))
+                    .map_err(log_err)?;
+            }
             rec.log_static(
                 paths::obstacle(&o.id).as_str(),
                 &rerun::LineStrips3D::new(strips)
@@ -78,4 +82,29 @@ impl Recording {
         }
         Ok(())
     }
+}
+
+/// An obstacle with a height as a translucent mesh: a quad per wall, and the roof of a closed
+/// convex footprint (a fan; other roofs are left open, their outline is drawn anyway).
+fn solid(o: &argus_core::Obstacle, h: f64) -> rerun::Mesh3D {
+    let mut vertices: Vec<[f32; 3]> = Vec::new();
+    let mut triangles: Vec<[u32; 3]> = Vec::new();
+    for e in o.edges() {
+        let k = vertices.len() as u32;
+        vertices.extend([p3(e.a), p3(e.b), at(e.b, h), at(e.a, h)]);
+        triangles.extend([[k, k + 1, k + 2], [k, k + 2, k + 3]]);
+    }
+    let pts = &o.points;
+    let n = pts.len();
+    let turns: Vec<argus_core::geometry::Side> = (0..n)
+        .map(|i| argus_core::geometry::orient(pts[i], pts[(i + 1) % n], pts[(i + 2) % n]))
+        .collect();
+    if o.closed && n >= 3 && turns.windows(2).all(|w| w[0] == w[1]) {
+        let k = vertices.len() as u32;
+        vertices.extend(pts.iter().map(|p| at(*p, h)));
+        triangles.extend((1..n as u32 - 1).map(|i| [k, k + i, k + i + 1]));
+    }
+    rerun::Mesh3D::new(vertices)
+        .with_triangle_indices(triangles)
+        .with_albedo_factor(style::SOLID)
 }

@@ -2,7 +2,8 @@
 
 use super::paths;
 use rerun::blueprint::{
-    Blueprint, Horizontal, Spatial3DView, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
+    Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimePanel, TimeSeriesView,
+    Vertical,
 };
 
 /// A fully covered target.
@@ -28,6 +29,9 @@ pub const CANDIDATE: [u8; 4] = [160, 160, 160, 160];
 /// The greedy pick.
 pub const PICK: [u8; 4] = [255, 220, 0, 255];
 
+/// Walls and roofs of obstacles with a height: translucent grey.
+pub const SOLID: [u8; 4] = [150, 150, 160, 90];
+
 /// Route colours, one per drone, cycling.
 pub const ROUTES: [[u8; 4]; 6] = [
     [255, 140, 0, 255],
@@ -39,8 +43,26 @@ pub const ROUTES: [[u8; 4]; 6] = [
 ];
 
 /// The layout: the scene on the left; statistics and the uncovered count on the right; the
-/// time panel on `greedy_step`.
-pub fn blueprint() -> Blueprint {
+/// time panel on `greedy_step`. For a simulation: the scene, the drones' time series and the
+/// event log, the time panel on `sim_time`.
+pub fn blueprint(simulation: bool) -> Blueprint {
+    if simulation {
+        return Blueprint::new(
+            Horizontal::new([
+                Spatial3DView::new("Scene").with_origin("/").into(),
+                Vertical::new([
+                    TimeSeriesView::new("Drones").with_origin("drones").into(),
+                    TextLogView::new("Events").with_origin(paths::EVENTS).into(),
+                    TextDocumentView::new("Statistics")
+                        .with_origin(paths::STATS)
+                        .into(),
+                ])
+                .into(),
+            ])
+            .with_column_shares([2.0, 1.0]),
+        )
+        .with_time_panel(TimePanel::new().with_timeline(super::SIM_TIME));
+    }
     Blueprint::new(
         Horizontal::new([
             Spatial3DView::new("Scene").with_origin("/").into(),

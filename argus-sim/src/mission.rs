@@ -1,0 +1,162 @@
+//! What each drone does: take off from its pad, fly to each of its cameras along a path that
+//! climbs over every obstacle on the way, turn to the planned heading, hold for the dwell time
+//! and capture, then fly back and land.
+
+use argus_core::file::Plan;
+use argus_core::geometry::{point_segment_distance, segments_intersect, Segment};
+use argus_core::Scenario;
+use glam::{DVec2, DVec3};
+
+/// Horizontal clearance kept from obstacles and targets, and vertical clearance above them, m.
+pub const CLEARANCE_M: f64 = 1.0;
+
+/// Extra cruise altitude per drone (drone k cruises `k · LAYER_M` higher), so that crossing
+/// transits never meet, m.
+pub const LAYER_M: f64 = 1.0;
+
+/// Spacing of the take-off pads: drone k starts `k · PAD_SPACING_M` east of the depot, m.
+pub const PAD_SPACING_M: f64 = 1.5;
+
+/// One thing a drone does.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Task {
+    /// Fly through these points at cruise speed, then stop at the last one.
+    Fly(Vec<DVec3>),
+    /// Turn to `yaw` (radians) where it is, tilt the gimbal to `tilt`, hold `dwell_s`, then
+    /// capture for plan camera `camera`.
+    Capture {
+        /// Index into `plan.cameras`.
+        camera: usize,
+        /// Heading, radians.
+        yaw: f64,
+        /// Gimbal tilt, radians.
+        tilt: f64,
+        /// Hold time before the shot, s.
+        dwell_s: f64,
+    },
+    /// Descend to the pad and switch the motors off.
+    Land,
+}
+
+/// Why a mission cannot be flown.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MissionError {
+    /// A leg crosses an obstacle without a height, which cannot be climbed over.
+    #[error("no path from {from:?} to {to:?}: obstacle {obstacle} has no height to climb over")]
+    Unbounded {
+        /// Start of the leg.
+        from: [f64; 3],
+        /// End of the leg.
+        to: [f64; 3],
+        /// The obstacle's id.
+        obstacle: String,
+    },
+    /// The plan has no routes.
+    #[error("the plan has no routes: plan with a fleet (--drones K) first")]
+    NoRoutes,
+}
+
+/// The pad of drone `k`.
+pub fn pad(depot: DVec3, k: usize) -> DVec3 {
+    depot + DVec3::X * (PAD_SPACING_M * k as f64)
+}
+
+/// The tasks of every drone of `plan.routes`, in order. Cameras of 2D plans fly at `altitude`.
+pub fn missions(
+    scenario: &Scenario,
+    plan: &Plan,
+    depot: DVec3,
+    altitude: f64,
+    dwell_s: f64,
+) -> Result<Vec<Vec<Task>>, MissionError> {
+    if plan.routes.is_empty() {
+        return Err(MissionError::NoRoutes);
+    }
+    let index = |id: &str| plan.cameras.iter().position(|c| c.id == id);
+    plan.routes
+        .iter()
+        .enumerate()
+        .map(|(k, route)| {
+            let start = pad(depot, k);
+            let layer = LAYER_M * k as f64;
+            let mut tasks = Vec::new();
+            let mut at = start;
+            for id in &route.cameras {
+                let Some(c) = index(id) else { continue };
+                let cam = &plan.cameras[c];
+                let p = cam.position.with_altitude(altitude);
+                tasks.push(Task::Fly(path(scenario, at, p, layer)?));
+                tasks.push(Task::Capture {
+                    camera: c,
+                    yaw: cam.heading_deg.to_radians(),
+                    tilt: cam.tilt_deg.unwrap_or(0.0).to_radians(),
+                    dwell_s,
+                });
+                at = p;
+            }
+            let above = start + DVec3::Z * (altitude.max(1.0) + layer);
+            let mut home = path(scenario, at, above, layer)?;
+            if route.cameras.is_empty() {
+                home.clear();
+            }
+            if !home.is_empty() {
+                tasks.push(Task::Fly(home));
+            }
+            tasks.push(Task::Land);
+            Ok(tasks)
+        })
+        .collect()
+}
+
+/// A path from `a` to `b`: up to a cruise altitude above every obstacle and target within
+/// [`CLEARANCE_M`] of the straight leg (plus `layer`), across, and down.
+pub fn path(
+    scenario: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: f64,
+) -> Result<Vec<DVec3>, MissionError> {
+    let leg = Segment::new(a.truncate(), b.truncate());
+    let near = |s: &Segment| {
+        segments_intersect(&leg, s)
+            || [
+                point_segment_distance(s.a, &leg),
+                point_segment_distance(s.b, &leg),
+                point_segment_distance(leg.a, s),
+                point_segment_distance(leg.b, s),
+            ]
+            .iter()
+            .any(|&d| d < CLEARANCE_M)
+    };
+    let mut top = a.z.max(b.z);
+    for o in &scenario.obstacles {
+        if o.edges().any(|e| near(&e)) || (o.closed && inside(&o.points, leg.midpoint())) {
+            match o.height {
+                Some(h) => top = top.max(h + CLEARANCE_M),
+                None => {
+                    return Err(MissionError::Unbounded {
+                        from: a.to_array(),
+                        to: b.to_array(),
+                        obstacle: o.id.clone(),
+                    })
+                }
+            }
+        }
+    }
+    for t in &scenario.targets {
+        if near(&t.segment()) {
+            top = top.max(t.top() + CLEARANCE_M);
+        }
+    }
+    let cruise = top + layer;
+    let mut pts = vec![a.truncate().extend(cruise), b.truncate().extend(cruise), b];
+    pts.dedup_by(|x, y| x.distance(*y) < 1e-9);
+    if pts[0].distance(a) < 1e-9 {
+        pts.remove(0);
+    }
+    Ok(pts)
+}
+
+fn inside(poly: &[DVec2], p: DVec2) -> bool {
+    argus_core::geometry::winding_number(poly, p) != 0
+}

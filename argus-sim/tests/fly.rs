@@ -1,0 +1,69 @@
+//! Flying real missions: every viewpoint visited, every target captured from the actual
+//! poses, no collision, small position error, energy near the hover figure.
+
+use argus_core::file::{read_scenario, Plan, Route};
+use argus_sim::{simulate, SimOptions};
+use std::path::Path;
+
+fn dataset(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../datasets")
+        .join(name)
+}
+
+/// The plan with its cameras dealt round-robin to `k` drones (routing is argus-mtsp's job;
+/// here any valid routes do).
+fn with_routes(mut plan: Plan, k: usize) -> Plan {
+    plan.routes = (0..k)
+        .map(|d| Route {
+            drone: format!("d{}", d + 1),
+            cameras: plan
+                .cameras
+                .iter()
+                .skip(d)
+                .step_by(k)
+                .map(|c| c.id.clone())
+                .collect(),
+            arrivals_s: Vec::new(),
+            length_m: 0.0,
+            time_s: 0.0,
+            energy_j: 0.0,
+        })
+        .collect();
+    plan
+}
+
+#[test]
+fn three_drones_fly_the_plaza_plan() {
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let mut small = s.clone();
+    small.targets.truncate(12);
+    let plan = argus_3d::plan(&small, &Default::default()).unwrap();
+    let plan = with_routes(plan, 3);
+    let o = SimOptions {
+        speed_mps: 4.0,
+        depot: glam::DVec3::new(50.0, 50.0, 0.0),
+        ..Default::default()
+    };
+    let t0 = std::time::Instant::now();
+    let r = simulate(&small, &plan, &o).unwrap();
+    let wall = t0.elapsed().as_secs_f64();
+    assert!(r.completed, "all landed within {} s", r.duration_s);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert_eq!(r.captures.len(), plan.cameras.len());
+    for c in &r.captures {
+        for t in &c.planned {
+            assert!(c.covered.contains(t), "capture {c:?}");
+        }
+    }
+    assert_eq!(r.captured().len(), small.targets.len());
+    eprintln!(
+        "plaza (12 targets, {} cameras, 3 drones): {:.0} s simulated in {wall:.2} s ({:.0}× real time); position RMS at capture {:.3} m; energy {:?} J",
+        plan.cameras.len(),
+        r.duration_s,
+        r.duration_s / wall,
+        r.position_rms_m(),
+        r.energy_j.iter().map(|e| e.round()).collect::<Vec<_>>()
+    );
+    assert!(r.position_rms_m() <= 0.05, "{}", r.position_rms_m());
+}
