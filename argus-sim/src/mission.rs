@@ -10,8 +10,9 @@ use glam::{DVec2, DVec3};
 /// Horizontal clearance kept from obstacles and targets, and vertical clearance above them, m.
 pub const CLEARANCE_M: f64 = 1.0;
 
-/// Extra cruise altitude per drone (drone k cruises `k · LAYER_M` higher), so that crossing
-/// transits never meet, m.
+/// Vertical spacing of the drones' cruise layers, m: of `n` drones, drone k cruises only at
+/// altitudes `(k + j·n) · LAYER_M`, the lowest such one that clears its leg, so that the
+/// transits of two drones never share an altitude.
 pub const LAYER_M: f64 = 1.0;
 
 /// Spacing of the take-off pads: drone k starts `k · PAD_SPACING_M` east of the depot, m.
@@ -78,7 +79,7 @@ pub fn missions(
         .enumerate()
         .map(|(k, route)| {
             let start = pad(depot, k);
-            let layer = LAYER_M * k as f64;
+            let layer = (k, plan.routes.len());
             let mut tasks = Vec::new();
             let mut at = start;
             for id in &route.cameras {
@@ -94,7 +95,7 @@ pub fn missions(
                 });
                 at = p;
             }
-            let above = start + DVec3::Z * (altitude.max(1.0) + layer);
+            let above = start + DVec3::Z * altitude.max(1.0);
             let mut home = path(scenario, at, above, layer)?;
             if route.cameras.is_empty() {
                 home.clear();
@@ -108,13 +109,14 @@ pub fn missions(
         .collect()
 }
 
-/// A path from `a` to `b`: up to a cruise altitude above every obstacle and target within
-/// [`CLEARANCE_M`] of the straight leg (plus `layer`), across, and down.
+/// A path from `a` to `b` for drone `layer.0` of `layer.1`: up to the lowest of its cruise
+/// layers ([`LAYER_M`]) above both ends and above everything within [`CLEARANCE_M`] of the
+/// leg, across, and down.
 pub fn path(
     scenario: &Scenario,
     a: DVec3,
     b: DVec3,
-    layer: f64,
+    layer: (usize, usize),
 ) -> Result<Vec<DVec3>, MissionError> {
     let leg = Segment::new(a.truncate(), b.truncate());
     let near = |s: &Segment| {
@@ -148,7 +150,9 @@ pub fn path(
             top = top.max(t.top() + CLEARANCE_M);
         }
     }
-    let cruise = top + layer;
+    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
+    let j = ((top / LAYER_M - k) / n).ceil().max(0.0);
+    let cruise = (k + j * n) * LAYER_M;
     let mut pts = vec![a.truncate().extend(cruise), b.truncate().extend(cruise), b];
     pts.dedup_by(|x, y| x.distance(*y) < 1e-9);
     if pts[0].distance(a) < 1e-9 {

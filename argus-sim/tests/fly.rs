@@ -67,3 +67,52 @@ fn three_drones_fly_the_plaza_plan() {
     );
     assert!(r.position_rms_m() <= 0.05, "{}", r.position_rms_m());
 }
+
+/// Collision detection is real: two drones sent to the same spot hit each other.
+#[test]
+fn two_drones_at_one_spot_collide() {
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let mut small = s.clone();
+    small.targets.truncate(1);
+    let mut plan = argus_3d::plan(&small, &Default::default()).unwrap();
+    let mut twin = plan.cameras[0].clone();
+    twin.id = "twin".into();
+    plan.cameras.push(twin);
+    let plan = with_routes(plan, 2);
+    let o = SimOptions {
+        speed_mps: 4.0,
+        duration_s: 300.0,
+        depot: glam::DVec3::new(50.0, 50.0, 0.0),
+        ..Default::default()
+    };
+    let r = simulate(&small, &plan, &o).unwrap();
+    assert!(
+        r.collisions
+            .iter()
+            .any(|(_, what)| what.starts_with("drone")),
+        "{:?}",
+        r.collisions
+    );
+    assert!(r.events.iter().any(|e| e.kind == "collision"));
+}
+
+/// Hovering draws the paper's 61.125 W: a drone that only takes off and lands spends about
+/// that power over its flight.
+#[test]
+fn energy_is_close_to_hover_power_times_time() {
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let mut small = s.clone();
+    small.targets.truncate(2);
+    let plan = with_routes(argus_3d::plan(&small, &Default::default()).unwrap(), 1);
+    let o = SimOptions {
+        depot: glam::DVec3::new(50.0, 50.0, 0.0),
+        ..Default::default()
+    };
+    let r = simulate(&small, &plan, &o).unwrap();
+    let airborne = r.duration_s;
+    let mean_w = r.energy_j[0] / airborne;
+    assert!(
+        (mean_w - 61.125).abs() < 0.1 * 61.125,
+        "{mean_w} W over {airborne} s"
+    );
+}
