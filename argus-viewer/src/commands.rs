@@ -84,26 +84,7 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         scenario.altitudes.preferred = Some(h);
     }
     let started = Instant::now();
-    let (mut plan, trace) = if slice {
-        let options = argus_3d::Options {
-            eps_a: args.options.eps_a,
-            eps_r: args.options.eps_r,
-            timings: args.options.timings,
-            ..Default::default()
-        };
-        let plan = argus_3d::plan(&scenario, &options).map_err(CliError::input)?;
-        (plan, None)
-    } else {
-        let options = PlanOptions {
-            method: match args.planner {
-                Planner::Flat(m) => m,
-                _ => Method::Bcpf,
-            },
-            ..args.options.clone()
-        };
-        let (plan, trace) = plan_traced(&scenario, &options).map_err(CliError::input)?;
-        (plan, Some(trace))
-    };
+    let (mut plan, trace) = run_planner(&scenario, args.planner, &args.options)?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let fleet = match (&scenario.fleet, args.drones) {
         (Some(f), k) => Some(Fleet {
@@ -161,6 +142,41 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     }
     write_or_print(args.output.as_deref(), json, &mut out)?;
     Ok(out)
+}
+
+/// Plan `scenario` with `planner` (`Auto`: slice for 3D scenarios, else BCPF): the plan, and
+/// the 2D planners' trace for the recording. The 3D planner reads `eps_a`, `eps_r` and
+/// `timings` of `options`.
+fn run_planner(
+    scenario: &Scenario,
+    planner: Planner,
+    options: &PlanOptions,
+) -> Result<(Plan, Option<argus_core::Trace>), CliError> {
+    let slice = match planner {
+        Planner::Auto => scenario.is_3d(),
+        Planner::Flat(_) => false,
+        Planner::Slice => true,
+    };
+    if slice {
+        let options = argus_3d::Options {
+            eps_a: options.eps_a,
+            eps_r: options.eps_r,
+            timings: options.timings,
+            ..Default::default()
+        };
+        let plan = argus_3d::plan(scenario, &options).map_err(CliError::input)?;
+        Ok((plan, None))
+    } else {
+        let options = PlanOptions {
+            method: match planner {
+                Planner::Flat(m) => m,
+                _ => Method::Bcpf,
+            },
+            ..options.clone()
+        };
+        let (plan, trace) = plan_traced(scenario, &options).map_err(CliError::input)?;
+        Ok((plan, Some(trace)))
+    }
 }
 
 /// `argus view`: record a scenario, and a plan if given, without planning.
@@ -290,11 +306,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     }
     let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
     let started = Instant::now();
-    let mut plan = if scenario.is_3d() {
-        argus_3d::plan(&scenario, &argus_3d::Options::default()).map_err(CliError::input)?
-    } else {
-        argus_core::plan(&scenario, &PlanOptions::default()).map_err(CliError::input)?
-    };
+    let (mut plan, _) = run_planner(&scenario, Planner::Auto, &PlanOptions::default())?;
     let mut fleet = match &scenario.fleet {
         Some(f) => f.clone(),
         None => Fleet {
