@@ -74,37 +74,80 @@ pub fn missions(
         return Err(MissionError::NoRoutes);
     }
     let index = |id: &str| plan.cameras.iter().position(|c| c.id == id);
+    let n = plan.routes.len();
     plan.routes
         .iter()
         .enumerate()
         .map(|(k, route)| {
-            let start = pad(depot, k);
-            let layer = (k, plan.routes.len());
-            let mut tasks = Vec::new();
-            let mut at = start;
-            for id in &route.cameras {
-                let Some(c) = index(id) else { continue };
-                let cam = &plan.cameras[c];
-                let p = cam.position.with_altitude(altitude);
-                tasks.push(Task::Fly(path(scenario, at, p, layer)?));
-                tasks.push(Task::Capture {
-                    camera: c,
-                    yaw: cam.heading_deg.to_radians(),
-                    tilt: cam.tilt_deg.unwrap_or(0.0).to_radians(),
-                    dwell_s,
-                });
-                at = p;
-            }
-            let above = start + DVec3::Z * altitude.max(1.0);
-            let mut home = path(scenario, at, above, layer)?;
-            if route.cameras.is_empty() {
-                home.clear();
-            }
-            if !home.is_empty() {
-                tasks.push(Task::Fly(home));
-            }
-            tasks.push(Task::Land);
-            Ok(tasks)
+            let cameras: Vec<usize> = route.cameras.iter().filter_map(|id| index(id)).collect();
+            let leg = Leg {
+                scenario,
+                plan,
+                drone: (k, n),
+                home: pad(depot, k),
+                altitude,
+                dwell_s,
+            };
+            leg.tasks(pad(depot, k), &cameras)
+        })
+        .collect()
+}
+
+/// What a drone's task list is made from.
+#[derive(Debug, Clone, Copy)]
+pub struct Leg<'a> {
+    /// The scenario flown in.
+    pub scenario: &'a Scenario,
+    /// The plan whose cameras are visited.
+    pub plan: &'a Plan,
+    /// Drone index and fleet size (for the cruise layers).
+    pub drone: (usize, usize),
+    /// The drone's pad.
+    pub home: DVec3,
+    /// Altitude of 2D plans' cameras.
+    pub altitude: f64,
+    /// Hold time before each shot.
+    pub dwell_s: f64,
+}
+
+impl Leg<'_> {
+    /// Where camera `c` is flown to.
+    pub fn position(&self, c: usize) -> DVec3 {
+        self.plan.cameras[c].position.with_altitude(self.altitude)
+    }
+
+    /// From `from`, visit `cameras` in order (fly, capture), fly back above the pad and land.
+    pub fn tasks(&self, from: DVec3, cameras: &[usize]) -> Result<Vec<Task>, MissionError> {
+        let mut tasks = Vec::new();
+        let mut at = from;
+        for &c in cameras {
+            let cam = &self.plan.cameras[c];
+            let p = self.position(c);
+            tasks.push(Task::Fly(path(self.scenario, at, p, self.drone)?));
+            tasks.push(Task::Capture {
+                camera: c,
+                yaw: cam.heading_deg.to_radians(),
+                tilt: cam.tilt_deg.unwrap_or(0.0).to_radians(),
+                dwell_s: self.dwell_s,
+            });
+            at = p;
+        }
+        if !cameras.is_empty() || at.distance(from) > 0.0 {
+            let above = self.home + DVec3::Z * self.altitude.max(1.0);
+            tasks.push(Task::Fly(path(self.scenario, at, above, self.drone)?));
+        }
+        tasks.push(Task::Land);
+        Ok(tasks)
+    }
+}
+
+/// The cameras still to visit among `tasks`.
+pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
+    tasks
+        .iter()
+        .filter_map(|t| match t {
+            Task::Capture { camera, .. } => Some(*camera),
+            _ => None,
         })
         .collect()
 }

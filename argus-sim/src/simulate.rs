@@ -3,7 +3,7 @@
 //! coverage predicate from the actual simulated pose.
 
 use crate::controller::{control, Gains, Setpoint, State};
-use crate::mission::{missions, pad, MissionError, Task};
+use crate::mission::{cameras_in, missions, pad, Leg, MissionError, Task};
 use crate::vehicle::Vehicle;
 use argus_3d::{Coverage3, Pose3};
 use argus_core::file::Plan;
@@ -35,6 +35,9 @@ pub struct SimOptions {
     pub dwell_s: f64,
     /// Take-off point (drone k's pad is `k · 1.5 m` east of it).
     pub depot: DVec3,
+    /// Drones to remove during the run: (drone index, time in s). The others take over its
+    /// viewpoints not yet captured.
+    pub failures: Vec<(usize, f64)>,
 }
 
 impl Default for SimOptions {
@@ -50,6 +53,7 @@ impl Default for SimOptions {
             altitude: 2.0,
             dwell_s: 1.0,
             depot: DVec3::ZERO,
+            failures: Vec::new(),
         }
     }
 }
@@ -61,7 +65,7 @@ pub struct Event {
     pub t: f64,
     /// Drone index.
     pub drone: usize,
-    /// `takeoff`, `arrive`, `capture`, `land`, `collision`.
+    /// `takeoff`, `arrive`, `capture`, `land`, `collision`, `failure`, `reroute`.
     pub kind: &'static str,
     /// What happened, for the log.
     pub text: String,
@@ -155,6 +159,8 @@ enum Phase {
     Task { i: usize, since: f64, leg: usize },
     /// Landed, motors off.
     Done,
+    /// Removed from the run.
+    Failed,
 }
 
 /// The coverage predicate of the scenario's kind.
@@ -204,7 +210,7 @@ pub fn simulate(
     plan: &Plan,
     o: &SimOptions,
 ) -> Result<SimReport, MissionError> {
-    let tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
+    let mut tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
     let checker = if scenario.is_3d() {
         Checker::Solid(Coverage3::new(scenario))
     } else {
@@ -285,7 +291,21 @@ pub fn simulate(
     let steps = (o.duration_s * o.rate_hz).ceil() as u64;
     for step in 0..=steps {
         let t = step as f64 * dt;
+        for &(k, at) in &o.failures {
+            if k < n && t >= at && !matches!(phase[k], Phase::Failed | Phase::Done) {
+                world.remove_body_with_colliders(drones[k].0, true);
+                let mut fleet = Fleet {
+                    tasks: &mut tasks,
+                    phase: &mut phase,
+                    setpoints: &setpoints,
+                };
+                fleet.fail(k, t, scenario, plan, o, &mut report)?;
+            }
+        }
         for k in 0..n {
+            if phase[k] == Phase::Failed {
+                continue;
+            }
             let body = &world.bodies[drones[k].0];
             let state = State {
                 position: body.translation(),
@@ -369,7 +389,10 @@ pub fn simulate(
             }
         }
         report.duration_s = t;
-        if phase.iter().all(|p| *p == Phase::Done) {
+        if phase
+            .iter()
+            .all(|p| matches!(p, Phase::Done | Phase::Failed))
+        {
             report.completed = true;
             break;
         }
@@ -379,6 +402,126 @@ pub fn simulate(
         .events
         .sort_by(|a, b| a.t.total_cmp(&b.t).then(a.drone.cmp(&b.drone)));
     Ok(report)
+}
+
+/// The drones' task lists and phases, for re-routing when one fails.
+struct Fleet<'a> {
+    tasks: &'a mut [Vec<Task>],
+    phase: &'a mut [Phase],
+    setpoints: &'a [Setpoint],
+}
+
+impl Fleet<'_> {
+    /// Remove drone `k`: each viewpoint it has not captured yet goes, in its order, to the
+    /// surviving drone whose last viewpoint is nearest, appended to its route.
+    fn fail(
+        &mut self,
+        k: usize,
+        t: f64,
+        scenario: &Scenario,
+        plan: &Plan,
+        o: &SimOptions,
+        report: &mut SimReport,
+    ) -> Result<(), MissionError> {
+        let n = self.tasks.len();
+        let leg = |j: usize| Leg {
+            scenario,
+            plan,
+            drone: (j, n),
+            home: pad(o.depot, j),
+            altitude: o.altitude,
+            dwell_s: o.dwell_s,
+        };
+        let unvisited = match self.phase[k] {
+            Phase::Task { i, .. } => cameras_in(&self.tasks[k][i..]),
+            Phase::Ready => cameras_in(&self.tasks[k]),
+            _ => Vec::new(),
+        };
+        self.phase[k] = Phase::Failed;
+        let names = |cs: &[usize]| {
+            cs.iter()
+                .map(|&c| plan.cameras[c].id.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        report.events.push(Event {
+            t,
+            drone: k,
+            kind: "failure",
+            text: format!("d{} fails; viewpoints left: {}", k + 1, names(&unvisited)),
+        });
+        let survivors: Vec<usize> = (0..n).filter(|&j| self.phase[j] != Phase::Failed).collect();
+        if survivors.is_empty() || unvisited.is_empty() {
+            return Ok(());
+        }
+        // Each survivor's route from where it is committed to: the viewpoint it is capturing
+        // or flying to, or its setpoint.
+        let mut plans: Vec<(usize, DVec3, Vec<usize>)> = survivors
+            .iter()
+            .map(|&j| match self.phase[j] {
+                Phase::Task { i, .. } => match self.tasks[j][i] {
+                    Task::Capture { camera, .. } => (
+                        i + 1,
+                        leg(j).position(camera),
+                        cameras_in(&self.tasks[j][i + 1..]),
+                    ),
+                    _ => (
+                        i,
+                        self.setpoints[j].position,
+                        cameras_in(&self.tasks[j][i..]),
+                    ),
+                },
+                _ => (0, self.setpoints[j].position, cameras_in(&self.tasks[j])),
+            })
+            .collect();
+        let mut extra = vec![Vec::new(); survivors.len()];
+        for &c in &unvisited {
+            let p = leg(0).position(c);
+            let last = |s: usize| {
+                plans[s]
+                    .2
+                    .last()
+                    .map_or(plans[s].1, |&l| leg(0).position(l))
+                    .distance(p)
+            };
+            let s = (0..survivors.len())
+                .min_by(|&a, &b| last(a).total_cmp(&last(b)))
+                .expect("survivors");
+            plans[s].2.push(c);
+            extra[s].push(c);
+        }
+        for (s, &j) in survivors.iter().enumerate() {
+            if extra[s].is_empty() {
+                continue;
+            }
+            let (keep, from, cameras) = &plans[s];
+            let tail = leg(j).tasks(*from, cameras)?;
+            match self.phase[j] {
+                Phase::Task { i, .. } => {
+                    self.tasks[j].truncate(*keep);
+                    self.tasks[j].extend(tail);
+                    if *keep == i {
+                        self.phase[j] = Phase::Task {
+                            i,
+                            since: t,
+                            leg: 0,
+                        };
+                    }
+                }
+                _ => {
+                    self.tasks[j] = tail;
+                    self.phase[j] = Phase::Ready;
+                }
+            }
+            report.events.push(Event {
+                t,
+                drone: j,
+                kind: "reroute",
+                text: format!("d{} takes over {} from d{}", j + 1, names(&extra[s]), k + 1),
+            });
+        }
+        Ok(())
+    }
 }
 
 /// A thin static box along `a → b` from `z0` to `z1` (10 cm thick).
@@ -425,7 +568,7 @@ fn advance(
     };
     loop {
         match *phase {
-            Phase::Done => return,
+            Phase::Done | Phase::Failed => return,
             Phase::Ready => {
                 if tasks.iter().all(|x| *x == Task::Land) {
                     *phase = Phase::Done;

@@ -116,3 +116,34 @@ fn energy_is_close_to_hover_power_times_time() {
         "{mean_w} W over {airborne} s"
     );
 }
+
+/// A drone that fails mid-mission: the others take over its viewpoints and every viewpoint is
+/// still captured.
+#[test]
+fn survivors_take_over_a_failed_drones_viewpoints() {
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let mut small = s.clone();
+    small.targets.truncate(12);
+    let plan = with_routes(argus_3d::plan(&small, &Default::default()).unwrap(), 3);
+    let o = SimOptions {
+        speed_mps: 4.0,
+        depot: glam::DVec3::new(50.0, 50.0, 0.0),
+        failures: vec![(0, 10.0)],
+        ..Default::default()
+    };
+    let r = simulate(&small, &plan, &o).unwrap();
+    assert!(r.completed);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.events.iter().any(|e| e.kind == "failure" && e.drone == 0));
+    assert!(r.events.iter().any(|e| e.kind == "reroute"));
+    let mut visited: Vec<usize> = r.captures.iter().map(|c| c.camera).collect();
+    visited.sort_unstable();
+    visited.dedup();
+    assert_eq!(
+        visited.len(),
+        plan.cameras.len(),
+        "every viewpoint captured"
+    );
+    assert!(r.captures.iter().all(|c| c.drone != 0 || c.t < 10.0));
+    assert_eq!(r.captured().len(), small.targets.len());
+}

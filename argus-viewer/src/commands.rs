@@ -294,6 +294,8 @@ pub struct SimulateArgs {
     pub output: Option<PathBuf>,
     /// Where the recording goes.
     pub recording: Option<(Sink, RecordOptions)>,
+    /// Drones removed during the run: (index, time s).
+    pub failures: Vec<(usize, f64)>,
 }
 
 /// `argus simulate`: plan, route, fly, summarise; record if asked.
@@ -329,6 +331,13 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     if fleet.drones == 0 {
         return Err(CliError::input("--drones 0: at least one drone is needed"));
     }
+    if let Some(&(k, _)) = args.failures.iter().find(|f| f.0 >= fleet.drones) {
+        return Err(CliError::input(format!(
+            "--fail-drone d{}: the fleet has drones d1 to d{}",
+            k + 1,
+            fleet.drones
+        )));
+    }
     let routing = crate::fleet::route_plan(&mut plan, &fleet, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {
@@ -338,6 +347,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         altitude: fleet.altitude,
         dwell_s: fleet.dwell_s,
         depot: fleet.depot,
+        failures: args.failures.clone(),
         ..Default::default()
     };
     let flown = Instant::now();
@@ -373,9 +383,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     if let Some(path) = &args.output {
         write_or_print(Some(path), to_json(&plan), &mut out)?;
     }
-    let ok = report.completed
-        && report.collisions.is_empty()
-        && report.captures.len() == plan.cameras.len();
+    let mut visited: Vec<usize> = report.captures.iter().map(|c| c.camera).collect();
+    visited.sort_unstable();
+    visited.dedup();
+    let ok =
+        report.completed && report.collisions.is_empty() && visited.len() == plan.cameras.len();
     out.code = if ok { 0 } else { 1 };
     Ok(out)
 }
@@ -396,7 +408,12 @@ fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64)
     let coverable = s.targets.len() - plan.uncoverable.len();
     text.push_str(&format!(
         "viewpoints visited: {} of {}; targets captured (checked from the actual poses): {} of {}; collisions: {}\n",
-        r.captures.len(),
+        {
+            let mut v: Vec<usize> = r.captures.iter().map(|c| c.camera).collect();
+            v.sort_unstable();
+            v.dedup();
+            v.len()
+        },
         plan.cameras.len(),
         r.captured().len(),
         coverable,
@@ -414,6 +431,13 @@ fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64)
             e,
             table
         ));
+    }
+    for e in r
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, "failure" | "reroute"))
+    {
+        text.push_str(&format!("  {:.1} s {}: {}\n", e.t, e.kind, e.text));
     }
     for (k, what) in &r.collisions {
         text.push_str(&format!("  COLLISION: d{} hit {what}\n", k + 1));

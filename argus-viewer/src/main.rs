@@ -107,6 +107,10 @@ enum Command {
         /// Write the plan, with its routes, here too.
         #[arg(short, long, value_name = "PLAN")]
         output: Option<PathBuf>,
+        /// Remove drone ID (d1, d2, …) at T seconds; the others take over the viewpoints it
+        /// has not captured. Repeatable.
+        #[arg(long = "fail-drone", value_name = "ID@T", value_parser = parse_failure)]
+        fail_drone: Vec<(usize, f64)>,
         #[command(flatten)]
         record: RecordArgs,
     },
@@ -275,6 +279,20 @@ fn parse_method(s: &str) -> Result<Planner, String> {
     }
 }
 
+fn parse_failure(s: &str) -> Result<(usize, f64), String> {
+    let bad = || format!("{s}: expected ID@T, e.g. d2@30 (drone d2 at 30 s)");
+    let (id, t) = s.split_once('@').ok_or_else(bad)?;
+    let k: usize = id
+        .strip_prefix('d')
+        .and_then(|k| k.parse().ok())
+        .ok_or_else(bad)?;
+    let t: f64 = t.parse().map_err(|_| bad())?;
+    if k == 0 || !(t >= 0.0 && t.is_finite()) {
+        return Err(bad());
+    }
+    Ok((k - 1, t))
+}
+
 fn parse_altitudes(s: &str) -> Result<Altitudes, String> {
     let parts: Vec<f64> = s
         .split(':')
@@ -361,8 +379,10 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             speed,
             seed,
             output,
+            fail_drone,
             record,
         } => commands::simulate(&commands::SimulateArgs {
+            failures: fail_drone,
             scenario,
             drones,
             duration_s: duration,

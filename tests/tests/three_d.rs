@@ -215,3 +215,30 @@ fn generate_plaza_reproduces_the_shipped_dataset() {
     assert_eq!(code, 2);
     assert!(err.contains("cannot place everything apart"), "{err}");
 }
+
+#[test]
+fn a_failed_drones_viewpoints_are_flown_by_the_survivors() {
+    let s = dataset("plaza-3d.json");
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        s.as_os_str(),
+        "--drones=3".as_ref(),
+        "--speed=4".as_ref(),
+        "--fail-drone=d2@20".as_ref(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("viewpoints visited: 10 of 10"), "{err}");
+    assert!(
+        err.contains("failure: d2 fails") && err.contains("reroute: d"),
+        "{err}"
+    );
+    assert!(err.contains("collisions: 0"), "{err}");
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        s.as_os_str(),
+        "--drones=3".as_ref(),
+        "--fail-drone=d4@1".as_ref(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("d1 to d3"), "{err}");
+}
