@@ -64,6 +64,35 @@ impl Default for Vehicle {
 }
 
 impl Vehicle {
+    /// The defaults with a scenario's `fleet.vehicle` overrides; the moments of inertia scale
+    /// with mass × arm².
+    ///
+    /// ```
+    /// use argus_core::file::VehicleSpec;
+    /// let v = argus_sim::Vehicle::from_spec(&VehicleSpec { mass_kg: Some(1.2), ..Default::default() });
+    /// assert_eq!((v.mass_kg, v.arm_m), (1.2, 0.18));
+    /// ```
+    pub fn from_spec(spec: &argus_core::file::VehicleSpec) -> Self {
+        let d = Vehicle::default();
+        let (mass_kg, arm_m) = (
+            spec.mass_kg.unwrap_or(d.mass_kg),
+            spec.arm_m.unwrap_or(d.arm_m),
+        );
+        let scale = mass_kg / d.mass_kg * (arm_m / d.arm_m).powi(2);
+        Vehicle {
+            mass_kg,
+            arm_m,
+            inertia: d.inertia.map(|j| j * scale),
+            max_thrust_n: spec.max_thrust_n.unwrap_or(d.max_thrust_n),
+            motor_tau_s: spec.motor_tau_s.unwrap_or(d.motor_tau_s),
+            drag_ns_per_m: spec.drag_ns_per_m.unwrap_or(d.drag_ns_per_m),
+            rotor_radius_m: spec.rotor_radius_m.unwrap_or(d.rotor_radius_m),
+            radius_m: spec.radius_m.unwrap_or(d.radius_m),
+            max_tilt: spec.max_tilt_deg.map_or(d.max_tilt, f64::to_radians),
+            ..d
+        }
+    }
+
     /// Rotor positions in the body frame (x forward, y left, z up) and spin signs; rotors 0
     /// and 2 spin one way, 1 and 3 the other.
     pub fn rotors(&self) -> [(DVec3, f64); 4] {
@@ -111,17 +140,16 @@ impl Vehicle {
     }
 
     /// Electrical power drawn at rotor thrusts `t`: the ideal induced power of momentum theory,
-    /// `T^{3/2} / sqrt(2ρA)` per rotor, divided by one efficiency calibrated so that hover
-    /// draws [`HOVER_POWER_W`].
+    /// `T^{3/2} / sqrt(2ρA)` per rotor, divided by one efficiency calibrated so that the
+    /// default vehicle's hover draws [`HOVER_POWER_W`] (a heavier vehicle draws more).
     pub fn power_w(&self, t: [f64; 4]) -> f64 {
-        let ideal = |t: f64| t.max(0.0).powf(1.5) / self.disc_factor();
-        let hover = self.mass_kg * G / 4.0;
-        let efficiency = 4.0 * ideal(hover) / HOVER_POWER_W;
-        t.iter().map(|&t| ideal(t)).sum::<f64>() / efficiency
-    }
-
-    fn disc_factor(&self) -> f64 {
-        (2.0 * AIR_DENSITY * std::f64::consts::PI * self.rotor_radius_m.powi(2)).sqrt()
+        let ideal = |t: f64, radius: f64| t.max(0.0).powf(1.5) / disc_factor(radius);
+        let d = Vehicle::default();
+        let efficiency = 4.0 * ideal(d.mass_kg * G / 4.0, d.rotor_radius_m) / HOVER_POWER_W;
+        t.iter()
+            .map(|&t| ideal(t, self.rotor_radius_m))
+            .sum::<f64>()
+            / efficiency
     }
 
     /// One step of the motors' first-order lag from `actual` towards `command`.
@@ -129,6 +157,11 @@ impl Vehicle {
         let a = 1.0 - (-dt / self.motor_tau_s).exp();
         std::array::from_fn(|i| actual[i] + (command[i] - actual[i]) * a)
     }
+}
+
+/// `sqrt(2ρA)` of a rotor disc of this radius.
+fn disc_factor(radius_m: f64) -> f64 {
+    (2.0 * AIR_DENSITY * std::f64::consts::PI * radius_m.powi(2)).sqrt()
 }
 
 #[cfg(test)]

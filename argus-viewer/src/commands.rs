@@ -348,6 +348,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         dwell_s: fleet.dwell_s,
         depot: fleet.depot,
         failures: args.failures.clone(),
+        vehicle: argus_sim::Vehicle::from_spec(&fleet.vehicle),
         ..Default::default()
     };
     let flown = Instant::now();

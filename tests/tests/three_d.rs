@@ -242,3 +242,24 @@ fn a_failed_drones_viewpoints_are_flown_by_the_survivors() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("d1 to d3"), "{err}");
 }
+
+#[test]
+fn the_fleet_vehicle_is_validated_and_used() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut s: Value = read(&dataset("plaza-3d.json"));
+    s["fleet"] = serde_json::json!({"drones": 2, "vehicle": {"mass_kg": 1.2, "max_thrust_n": 2}});
+    let weak = dir.path().join("weak.json");
+    std::fs::write(&weak, s.to_string()).unwrap();
+    let (code, _, err) = parts(&argus(["simulate".as_ref(), weak.as_os_str()]));
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("fleet.vehicle.max_thrust_n") && err.contains("cannot lift"),
+        "{err}"
+    );
+    s["fleet"] = serde_json::json!({"drones": 2, "speed_mps": 4, "vehicle": {"mass_kg": 1.2, "max_thrust_n": 6}});
+    let heavy = dir.path().join("heavy.json");
+    std::fs::write(&heavy, s.to_string()).unwrap();
+    let (code, _, err) = parts(&argus(["simulate".as_ref(), heavy.as_os_str()]));
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("viewpoints visited: 10 of 10"), "{err}");
+}

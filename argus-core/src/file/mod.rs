@@ -14,7 +14,7 @@ pub use error::{InputError, Problem};
 pub use plan_file::{Plan, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT};
 pub use scenario_file::{
     scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, ScenarioFile, TargetSpec,
-    FLEET_OBJECTIVES, SCENARIO_FORMAT,
+    VehicleSpec, FLEET_OBJECTIVES, SCENARIO_FORMAT,
 };
 pub use validate::{check_plan, validate_scenario};
 

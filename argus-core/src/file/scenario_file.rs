@@ -80,6 +80,40 @@ pub struct FleetSpec {
     /// Energy each drone may spend, joules (default unlimited).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub battery_j: Option<f64>,
+    /// The simulated quadrotor, field by field over AR.Drone-2.0-like defaults
+    /// (`argus simulate`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<VehicleSpec>,
+}
+
+/// Quadrotor parameters for the simulation; every field optional, each positive.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// Take-off mass, kg (default 0.42).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// Centre-to-rotor distance, m (default 0.18).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm_m: Option<f64>,
+    /// Largest thrust of one rotor, N (default 3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_thrust_n: Option<f64>,
+    /// Motor time constant, s (default 0.03).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motor_tau_s: Option<f64>,
+    /// Linear drag coefficient, N·s/m (default 0.15).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_ns_per_m: Option<f64>,
+    /// Rotor radius, m (default 0.1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotor_radius_m: Option<f64>,
+    /// Collision radius of the airframe, m (default 0.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius_m: Option<f64>,
+    /// Largest commanded tilt, degrees (default 30).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_tilt_deg: Option<f64>,
 }
 
 impl FleetSpec {
@@ -94,6 +128,7 @@ impl FleetSpec {
             dwell_s: 0.0,
             objective: default_objective(),
             battery_j: None,
+            vehicle: None,
         }
     }
 }

@@ -434,6 +434,42 @@ fn validate_fleet(f: &super::FleetSpec, p: &mut Problems) -> Option<Fleet> {
             p.add("fleet.battery_j", format!("is {b}, must be positive"));
         }
     }
+    if let Some(v) = &f.vehicle {
+        let fields = [
+            ("mass_kg", v.mass_kg),
+            ("arm_m", v.arm_m),
+            ("max_thrust_n", v.max_thrust_n),
+            ("motor_tau_s", v.motor_tau_s),
+            ("drag_ns_per_m", v.drag_ns_per_m),
+            ("rotor_radius_m", v.rotor_radius_m),
+            ("radius_m", v.radius_m),
+            ("max_tilt_deg", v.max_tilt_deg),
+        ];
+        for (name, value) in fields {
+            if let Some(x) = value {
+                let path = format!("fleet.vehicle.{name}");
+                if p.finite(&path, x) && x <= 0.0 {
+                    p.add(path, format!("is {x}, must be positive"));
+                }
+            }
+        }
+        if let Some(t) = v.max_tilt_deg {
+            if t >= 90.0 {
+                p.add(
+                    "fleet.vehicle.max_tilt_deg",
+                    format!("is {t}, must be below 90"),
+                );
+            }
+        }
+        if let (Some(m), Some(t)) = (v.mass_kg, v.max_thrust_n) {
+            if 4.0 * t <= m * 9.81 {
+                p.add(
+                    "fleet.vehicle.max_thrust_n",
+                    format!("is {t}: four rotors cannot lift {m} kg"),
+                );
+            }
+        }
+    }
     (p.0.len() == before).then(|| Fleet {
         drones: f.drones,
         depot: glam::DVec3::from(f.depot),
@@ -443,6 +479,7 @@ fn validate_fleet(f: &super::FleetSpec, p: &mut Problems) -> Option<Fleet> {
         dwell_s: f.dwell_s,
         objective: f.objective.clone(),
         battery_j: f.battery_j,
+        vehicle: f.vehicle.clone().unwrap_or_default(),
     })
 }
 

@@ -87,6 +87,8 @@ pub struct Fleet {
     pub objective: String,
     /// Energy each drone may spend, joules.
     pub battery_j: Option<f64>,
+    /// Overrides of the simulated quadrotor's parameters, validated (all positive).
+    pub vehicle: crate::file::VehicleSpec,
 }
 
 impl Fleet {
@@ -103,6 +105,7 @@ impl Fleet {
             dwell_s: spec.dwell_s,
             objective: spec.objective,
             battery_j: spec.battery_j,
+            vehicle: crate::file::VehicleSpec::default(),
         }
     }
 }
