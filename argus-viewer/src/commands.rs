@@ -296,6 +296,8 @@ pub struct SimulateArgs {
     pub recording: Option<(Sink, RecordOptions)>,
     /// Drones removed during the run: (index, time s).
     pub failures: Vec<(usize, f64)>,
+    /// Also write the run as MCAP here.
+    pub mcap: Option<PathBuf>,
 }
 
 /// `argus simulate`: plan, route, fly, summarise; record if asked.
@@ -380,6 +382,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
             describe(sink),
             t0.elapsed().as_secs_f64() * 1e3
         ));
+    }
+    if let Some(path) = &args.mcap {
+        crate::mcap::write(path, &scenario, &report)?;
+        out.stderr
+            .push_str(&format!("mcap: wrote {}\n", path.display()));
     }
     if let Some(path) = &args.output {
         write_or_print(Some(path), to_json(&plan), &mut out)?;

@@ -9,6 +9,7 @@
 
 pub mod commands;
 pub mod fleet;
+pub mod mcap;
 pub mod recording;
 pub mod route;
 

@@ -111,6 +111,10 @@ enum Command {
         /// has not captured. Repeatable.
         #[arg(long = "fail-drone", value_name = "ID@T", value_parser = parse_failure)]
         fail_drone: Vec<(usize, f64)>,
+        /// Also write the run as MCAP with Foxglove schemas (FrameTransform per drone and
+        /// target, SceneUpdate for the geometry, Log for events); Foxglove and Rerun open it.
+        #[arg(long, value_name = "FILE")]
+        mcap: Option<PathBuf>,
         #[command(flatten)]
         record: RecordArgs,
     },
@@ -380,9 +384,11 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             seed,
             output,
             fail_drone,
+            mcap,
             record,
         } => commands::simulate(&commands::SimulateArgs {
             failures: fail_drone,
+            mcap,
             scenario,
             drones,
             duration_s: duration,

@@ -267,6 +267,8 @@ fn plaza_recording_puts_cameras_at_their_altitude() {
 fn simulation_flies_plaza_and_records_every_drone() {
     let dir = tempfile::tempdir().unwrap();
     let rrd = rrd_dir().join("plaza-3d-sim.rrd");
+    let mcap = rrd_dir().join("plaza-3d-sim.mcap");
+    let _ = std::fs::remove_file(&mcap);
     let plan_path = dir.path().join("p.json");
     let s = dataset("plaza-3d.json");
     let (code, _, err) = parts(&argus([
@@ -274,6 +276,8 @@ fn simulation_flies_plaza_and_records_every_drone() {
         s.as_os_str(),
         "--drones=3".as_ref(),
         "--speed=4".as_ref(),
+        "--mcap".as_ref(),
+        mcap.as_os_str(),
         "--rrd".as_ref(),
         rrd.as_os_str(),
         "-o".as_ref(),
@@ -309,4 +313,57 @@ fn simulation_flies_plaza_and_records_every_drone() {
     let events: usize = entities["/events"].iter().map(|c| c.num_rows()).sum();
     // Take-off, landing, and an arrival and a capture per camera, at least.
     assert!(events >= 2 * 3 + 2 * n, "{events} events");
+
+    // The MCAP file holds the same run: per drone as many transforms as the recording has
+    // samples, ending at the same position; the same events.
+    use foxglove::messages::{FrameTransform, Log};
+    use foxglove::Decode;
+    let bytes = std::fs::read(&mcap).unwrap();
+    let mut per_drone: BTreeMap<String, Vec<[f64; 3]>> = BTreeMap::new();
+    let mut logs = 0;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        match m.channel.topic.as_str() {
+            "/tf" => {
+                let tf = FrameTransform::decode(&m.data[..]).unwrap();
+                if tf.child_frame_id.starts_with('d') {
+                    let v = tf.translation.unwrap();
+                    per_drone
+                        .entry(tf.child_frame_id)
+                        .or_default()
+                        .push([v.x, v.y, v.z]);
+                }
+            }
+            "/events" => {
+                Log::decode(&m.data[..]).unwrap();
+                logs += 1;
+            }
+            _ => {}
+        }
+    }
+    assert_eq!(logs, events);
+    for d in ["d1", "d2", "d3"] {
+        let chunks = &entities[&format!("/world/drones/{d}")];
+        let rows: usize = chunks.iter().map(|c| c.num_rows()).sum();
+        let from_mcap = &per_drone[d];
+        assert_eq!(from_mcap.len(), rows, "{d}");
+        let last_rrd = chunks
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::Translation3D>(
+                    "Transform3D:translation".into(),
+                )
+                .flat_map(|b| b.iter().map(|t| t.0 .0).collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+            })
+            .last()
+            .unwrap();
+        let last_mcap = from_mcap.last().unwrap();
+        for i in 0..3 {
+            assert!(
+                (last_rrd[i] as f64 - last_mcap[i]).abs() < 1e-3,
+                "{d}: {last_rrd:?} vs {last_mcap:?}"
+            );
+        }
+    }
 }

@@ -1,0 +1,208 @@
+//! A simulation run as MCAP with Foxglove protobuf schemas, for Foxglove and for Rerun (which
+//! opens such files directly: FrameTransform becomes Transform3D, Log becomes TextLog).
+//!
+//! ```text
+//! /tf        FrameTransform   world → d<k> every sample; world → <target id> once, at t = 0
+//! /scene     SceneUpdate      obstacles and targets as line outlines, once, at t = 0
+//! /events    Log              take-off, arrive, capture, land, collision, failure, reroute
+//! ```
+//!
+//! Log times are simulated time in nanoseconds from 0.
+
+use crate::CliError;
+use argus_core::Scenario;
+use argus_sim::SimReport;
+use foxglove::messages::{
+    line_primitive, log, Color, FrameTransform, LinePrimitive, Log, Point3, Quaternion,
+    SceneEntity, SceneUpdate, Timestamp, Vector3,
+};
+use foxglove::{ChannelBuilder, Context, McapWriter};
+use glam::DVec3;
+use std::path::Path;
+
+/// Topic of the transforms.
+pub const TF: &str = "/tf";
+/// Topic of the static geometry.
+pub const SCENE: &str = "/scene";
+/// Topic of the mission events.
+pub const EVENTS: &str = "/events";
+
+fn nanos(t: f64) -> u64 {
+    (t * 1e9).round().max(0.0) as u64
+}
+
+fn stamp(t: f64) -> Option<Timestamp> {
+    let n = nanos(t);
+    Some(Timestamp::new(
+        (n / 1_000_000_000) as u32,
+        (n % 1_000_000_000) as u32,
+    ))
+}
+
+fn vector(v: DVec3) -> Option<Vector3> {
+    Some(Vector3 {
+        x: v.x,
+        y: v.y,
+        z: v.z,
+    })
+}
+
+fn outline(points: impl IntoIterator<Item = DVec3>, color: [f64; 3]) -> LinePrimitive {
+    LinePrimitive {
+        r#type: line_primitive::Type::LineStrip as i32,
+        thickness: 2.0,
+        scale_invariant: true,
+        points: points
+            .into_iter()
+            .map(|p| Point3 {
+                x: p.x,
+                y: p.y,
+                z: p.z,
+            })
+            .collect(),
+        color: Some(Color {
+            r: color[0],
+            g: color[1],
+            b: color[2],
+            a: 1.0,
+        }),
+        ..Default::default()
+    }
+}
+
+/// Write the run to `path` (through a temporary file beside it, renamed at the end).
+pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+    let fail = |e: &dyn std::fmt::Display| CliError {
+        code: 2,
+        message: format!("{}: cannot write: {e}", path.display()),
+    };
+    let tmp = path.with_extension("mcap.partial");
+    let _ = std::fs::remove_file(&tmp);
+    let ctx = Context::new();
+    let writer = McapWriter::new()
+        .context(&ctx)
+        .create_new_buffered_file(&tmp)
+        .map_err(|e| fail(&e))?;
+    let tf = ChannelBuilder::new(TF)
+        .context(&ctx)
+        .build::<FrameTransform>();
+    let scene = ChannelBuilder::new(SCENE)
+        .context(&ctx)
+        .build::<SceneUpdate>();
+    let events = ChannelBuilder::new(EVENTS).context(&ctx).build::<Log>();
+
+    let mut entities = Vec::new();
+    for t in &s.targets {
+        let centre = t.midpoint().extend((t.base + t.top()) * 0.5);
+        tf.log_with_time(
+            &FrameTransform {
+                timestamp: stamp(0.0),
+                parent_frame_id: "world".into(),
+                child_frame_id: t.id.clone(),
+                translation: vector(centre),
+                rotation: Some(Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 0.0,
+                    w: 1.0,
+                }),
+            },
+            0u64,
+        );
+        let (z0, z1) = (t.base, t.top());
+        let corners = [
+            t.a.extend(z0),
+            t.b.extend(z0),
+            t.b.extend(z1),
+            t.a.extend(z1),
+            t.a.extend(z0),
+        ];
+        entities.push(SceneEntity {
+            timestamp: stamp(0.0),
+            frame_id: "world".into(),
+            id: format!("target/{}", t.id),
+            lines: vec![outline(corners, [0.2, 0.8, 0.35])],
+            ..Default::default()
+        });
+    }
+    for o in &s.obstacles {
+        let h = o.height.unwrap_or(0.0);
+        let mut lines: Vec<LinePrimitive> = o
+            .edges()
+            .map(|e| {
+                outline(
+                    [
+                        e.a.extend(0.0),
+                        e.b.extend(0.0),
+                        e.b.extend(h),
+                        e.a.extend(h),
+                        e.a.extend(0.0),
+                    ],
+                    [0.6, 0.6, 0.65],
+                )
+            })
+            .collect();
+        if lines.is_empty() {
+            lines.push(outline(
+                o.points.iter().map(|p| p.extend(0.0)),
+                [0.6, 0.6, 0.65],
+            ));
+        }
+        entities.push(SceneEntity {
+            timestamp: stamp(0.0),
+            frame_id: "world".into(),
+            id: format!("obstacle/{}", o.id),
+            lines,
+            ..Default::default()
+        });
+    }
+    scene.log_with_time(
+        &SceneUpdate {
+            deletions: Vec::new(),
+            entities,
+        },
+        0u64,
+    );
+
+    for (k, samples) in r.samples.iter().enumerate() {
+        let drone = format!("d{}", k + 1);
+        for x in samples {
+            let q = x.rotation;
+            tf.log_with_time(
+                &FrameTransform {
+                    timestamp: stamp(x.t),
+                    parent_frame_id: "world".into(),
+                    child_frame_id: drone.clone(),
+                    translation: vector(x.position),
+                    rotation: Some(Quaternion {
+                        x: q.x,
+                        y: q.y,
+                        z: q.z,
+                        w: q.w,
+                    }),
+                },
+                nanos(x.t),
+            );
+        }
+    }
+    for e in &r.events {
+        let level = if e.kind == "collision" {
+            log::Level::Error
+        } else {
+            log::Level::Info
+        };
+        events.log_with_time(
+            &Log {
+                timestamp: stamp(e.t),
+                level: level as i32,
+                message: format!("{}: {}", e.kind, e.text),
+                name: format!("d{}", e.drone + 1),
+                ..Default::default()
+            },
+            nanos(e.t),
+        );
+    }
+    writer.close().map_err(|e| fail(&e))?;
+    std::fs::rename(&tmp, path).map_err(|e| fail(&e))?;
+    Ok(())
+}
