@@ -16,5 +16,7 @@ pub mod simulate;
 pub mod vehicle;
 
 pub use controller::Gains;
-pub use simulate::{simulate, Capture, Event, Sample, SimOptions, SimReport};
+pub use simulate::{
+    simulate, simulate_with_progress, Capture, Event, Progress, Sample, SimOptions, SimReport,
+};
 pub use vehicle::Vehicle;

@@ -210,6 +210,27 @@ pub fn simulate(
     plan: &Plan,
     o: &SimOptions,
 ) -> Result<SimReport, MissionError> {
+    simulate_with_progress(scenario, plan, o, |_| {})
+}
+
+/// How far a run has got, for progress displays.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Shots taken so far.
+    pub captures: usize,
+    /// Viewpoints of the plan.
+    pub viewpoints: usize,
+}
+
+/// [`simulate`], calling `progress` once per simulated second.
+pub fn simulate_with_progress(
+    scenario: &Scenario,
+    plan: &Plan,
+    o: &SimOptions,
+    mut progress: impl FnMut(Progress),
+) -> Result<SimReport, MissionError> {
     let mut tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
     let checker = if scenario.is_3d() {
         Checker::Solid(Coverage3::new(scenario))
@@ -389,6 +410,13 @@ pub fn simulate(
             }
         }
         report.duration_s = t;
+        if step % (o.rate_hz.round().max(1.0) as u64) == 0 {
+            progress(Progress {
+                t,
+                captures: report.captures.len(),
+                viewpoints: plan.cameras.len(),
+            });
+        }
         if phase
             .iter()
             .all(|p| matches!(p, Phase::Done | Phase::Failed))

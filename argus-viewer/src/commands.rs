@@ -354,7 +354,25 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         ..Default::default()
     };
     let flown = Instant::now();
-    let report = argus_sim::simulate(&scenario, &plan, &options).map_err(CliError::input)?;
+    // A progress bar on a terminal's stderr (not in files or pipes).
+    let bar = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let report = argus_sim::simulate_with_progress(&scenario, &plan, &options, |p| {
+        if bar {
+            let done = p.captures * 30 / p.viewpoints.max(1);
+            eprint!(
+                "\r[{}{}] {}/{} shots, {:.0} s simulated ",
+                "#".repeat(done),
+                " ".repeat(30 - done),
+                p.captures,
+                p.viewpoints,
+                p.t
+            );
+        }
+    })
+    .map_err(CliError::input)?;
+    if bar {
+        eprintln!();
+    }
     let wall = flown.elapsed().as_secs_f64();
     let mut out = Output {
         stderr: format!(
