@@ -170,6 +170,13 @@ enum Checker<'s> {
 }
 
 impl Checker<'_> {
+    fn scenario(&self) -> &Scenario {
+        match self {
+            Checker::Flat(c) => c.scenario(),
+            Checker::Solid(c) => c.scenario(),
+        }
+    }
+
     fn covers(&self, position: DVec3, yaw: f64, tilt: f64, t: usize) -> bool {
         match self {
             Checker::Flat(c) => c
@@ -682,31 +689,27 @@ fn advance(
                         }
                         let cam = &plan.cameras[*camera];
                         let planned_position = cam.position.with_altitude(o.altitude);
+                        let scenario = checker.scenario();
                         let planned: Vec<usize> = cam
                             .covers
                             .iter()
-                            .filter_map(|id| checker_scenario(checker).target_index(id))
+                            .filter_map(|id| scenario.target_index(id))
                             .collect();
                         // The stabilised gimbal holds the planned pan and tilt; the body's yaw only
                         // has to bring it within the gimbal's pan range.
-                        let covered: Vec<usize> = (0..checker_scenario(checker).targets.len())
+                        let covered: Vec<usize> = (0..scenario.targets.len())
                             .filter(|&x| checker.covers(state.position, *yaw, *tilt, x))
                             .collect();
-                        let missed = planned.iter().filter(|x| !covered.contains(x)).count();
+                        let kept = planned.iter().filter(|x| covered.contains(x)).count();
                         event(
                             report,
                             "capture",
                             format!(
-                                "d{} captures at {}: {} of its {} targets{}",
+                                "d{} captures at {}: {kept} of its {} targets, {} in all",
                                 k + 1,
                                 cam.id,
-                                planned.len() - missed,
                                 planned.len(),
-                                if covered.len() > planned.len() - missed {
-                                    format!(" (+{} more)", covered.len() - (planned.len() - missed))
-                                } else {
-                                    String::new()
-                                }
+                                covered.len()
                             ),
                         );
                         report.captures.push(Capture {
@@ -744,12 +747,5 @@ fn advance(
                 }
             }
         }
-    }
-}
-
-fn checker_scenario<'a>(c: &'a Checker<'_>) -> &'a Scenario {
-    match c {
-        Checker::Flat(c) => c.scenario(),
-        Checker::Solid(c) => c.scenario(),
     }
 }
