@@ -4,11 +4,11 @@
 //! - [`scene`]: the 3D shapes of a scenario (target rectangles, walls);
 //! - [`coverage`]: the exact 3D full-coverage predicate ([`Coverage3::check`]), built on
 //!   parry3d's GJK, the single source of truth in 3D;
-//! - [`slice`]: one altitude's 2D problem: horizontal ranges and shadow-prism cuts;
+//! - [`slice`](mod@slice): one altitude's 2D problem: horizontal ranges and shadow-prism cuts;
 //! - [`sweep`]: the pan-tilt sweep at one location;
 //! - [`planner`]: the slice planner, [`plan`];
 //! - [`generate`]: random 3D plazas;
-//! - [`verify`](mod@verify): [`verify`] for 3D plans.
+//! - [`verify`](mod@verify): [`verify()`] for 3D plans.
 //!
 //! A scenario is 3D when any target or obstacle has a height ([`argus_core::Scenario::is_3d`]);
 //! it is read, validated and written with `argus_core::file` like any other.

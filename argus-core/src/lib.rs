@@ -11,8 +11,8 @@
 //! * [`candidates`] — spatial discretisers (BCPF sampling).
 //! * [`sweep`] — the angular sweep: maximal target subsets per location.
 //! * [`set_cover`] — greedy selection with the deviation tie-break.
-//! * [`planner`] — [`plan`], tying it together; [`verify`] checks a plan.
-//! * [`file`] — scenario and plan files; [`generate`] — random scenarios (paper §7.2).
+//! * [`planner`] — [`plan`], tying it together; [`verify()`] checks a plan.
+//! * [`file`](mod@file) — scenario and plan files; [`generate`] — random scenarios (paper §7.2).
 //!
 //! ```
 //! use argus_core::{file, plan, verify, PlanOptions};

@@ -1,6 +1,6 @@
 //! Plane geometry used by the coverage model: angles, exact orientation signs, segments.
 //!
-//! Everything is `f64`. Signs that decide a predicate come from [`orient`], which is exact for
+//! Everything is `f64`. Signs that decide a predicate come from [`orient()`], which is exact for
 //! any finite input; nothing in here compares a computed coordinate with another one.
 
 pub mod angle;
