@@ -137,6 +137,21 @@ impl SimReport {
             .collect()
     }
 
+    /// Root mean square and largest distance between the drones and their setpoints over the
+    /// sampled flight (drones on the ground left out), m.
+    pub fn tracking_error_m(&self) -> (f64, f64) {
+        let errors: Vec<f64> = self
+            .samples
+            .iter()
+            .flatten()
+            .filter(|x| x.thrusts.iter().any(|&t| t > 0.0))
+            .map(|x| x.position.distance(x.commanded))
+            .collect();
+        let n = errors.len().max(1) as f64;
+        let rms = (errors.iter().map(|e| e * e).sum::<f64>() / n).sqrt();
+        (rms, errors.iter().copied().fold(0.0, f64::max))
+    }
+
     /// Root mean square of the position errors at capture, m.
     pub fn position_rms_m(&self) -> f64 {
         let n = self.captures.len().max(1) as f64;

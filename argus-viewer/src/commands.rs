@@ -445,8 +445,9 @@ fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64)
         coverable,
         r.collisions.len()
     ));
+    let (rms, max) = r.tracking_error_m();
     text.push_str(&format!(
-        "position error at capture: {:.3} m RMS\n",
+        "position error at capture: {:.3} m RMS; tracking error in flight: {rms:.2} m RMS, {max:.2} m at most\n",
         r.position_rms_m()
     ));
     for (k, e) in r.energy_j.iter().enumerate() {
