@@ -129,6 +129,11 @@ pub struct SimReport {
 }
 
 impl SimReport {
+    /// Plan cameras (indices) at which some shot was taken.
+    pub fn viewpoints_visited(&self) -> BTreeSet<usize> {
+        self.captures.iter().map(|c| c.camera).collect()
+    }
+
     /// Targets captured by some shot.
     pub fn captured(&self) -> BTreeSet<usize> {
         self.captures

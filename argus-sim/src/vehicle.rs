@@ -143,13 +143,15 @@ impl Vehicle {
     /// `T^{3/2} / sqrt(2ρA)` per rotor, divided by one efficiency calibrated so that the
     /// default vehicle's hover draws [`HOVER_POWER_W`] (a heavier vehicle draws more).
     pub fn power_w(&self, t: [f64; 4]) -> f64 {
-        let ideal = |t: f64, radius: f64| t.max(0.0).powf(1.5) / disc_factor(radius);
-        let d = Vehicle::default();
-        let efficiency = 4.0 * ideal(d.mass_kg * G / 4.0, d.rotor_radius_m) / HOVER_POWER_W;
+        // Calibrated once, on the default vehicle: this runs at every physics step.
+        static EFFICIENCY: std::sync::LazyLock<f64> = std::sync::LazyLock::new(|| {
+            let d = Vehicle::default();
+            4.0 * ideal_power(d.mass_kg * G / 4.0, d.rotor_radius_m) / HOVER_POWER_W
+        });
         t.iter()
-            .map(|&t| ideal(t, self.rotor_radius_m))
+            .map(|&t| ideal_power(t, self.rotor_radius_m))
             .sum::<f64>()
-            / efficiency
+            / *EFFICIENCY
     }
 
     /// One step of the motors' first-order lag from `actual` towards `command`.
@@ -157,6 +159,11 @@ impl Vehicle {
         let a = 1.0 - (-dt / self.motor_tau_s).exp();
         std::array::from_fn(|i| actual[i] + (command[i] - actual[i]) * a)
     }
+}
+
+/// Ideal induced power of one rotor of this radius at thrust `t`, W.
+fn ideal_power(t: f64, radius_m: f64) -> f64 {
+    t.max(0.0).powf(1.5) / disc_factor(radius_m)
 }
 
 /// `sqrt(2ρA)` of a rotor disc of this radius.

@@ -23,6 +23,17 @@ pub enum Planner {
     Slice,
 }
 
+impl Planner {
+    /// Whether this choice runs the 3D slice planner on `scenario`.
+    pub fn slices(self, scenario: &Scenario) -> bool {
+        match self {
+            Planner::Auto => scenario.is_3d(),
+            Planner::Flat(_) => false,
+            Planner::Slice => true,
+        }
+    }
+}
+
 /// Arguments of `argus plan`.
 #[derive(Debug, Clone)]
 pub struct PlanArgs {
@@ -52,11 +63,7 @@ pub struct PlanArgs {
 /// `argus plan`: plan, write the plan, summarise on stderr.
 pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     let mut scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
-    let slice = match args.planner {
-        Planner::Auto => scenario.is_3d(),
-        Planner::Flat(_) => false,
-        Planner::Slice => true,
-    };
+    let slice = args.planner.slices(&scenario);
     if slice && !scenario.is_3d() {
         return Err(CliError::input(format!(
             "{}: --method slice plans 3D scenarios, and no target or obstacle has a height",
@@ -119,22 +126,18 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         ..Output::default()
     };
     out.stderr.push_str(&fleet_summary);
-    if let Some((sink, options)) = &args.recording {
-        let t0 = Instant::now();
-        let verification = check(&scenario, &plan);
-        let rec = Recording::open(sink, &scenario.name, *options)?;
-        rec.scenario(&scenario, Some(&verification))?;
-        if let Some(trace) = &trace {
-            rec.planner(&scenario, &plan, trace)?;
-        }
+    if let Some(recording) = &args.recording {
         let depot = (!plan.routes.is_empty()).then(|| scenario_depot(&scenario));
-        rec.plan(&scenario, &plan, &verification, depot)?;
-        rec.finish()?;
-        out.stderr.push_str(&format!(
-            "recording: {} in {:.1} ms\n",
-            describe(sink),
-            t0.elapsed().as_secs_f64() * 1e3
-        ));
+        out.stderr.push_str(&record(
+            recording,
+            &scenario,
+            &plan,
+            depot,
+            |rec| match &trace {
+                Some(trace) => rec.planner(&scenario, &plan, trace),
+                None => Ok(()),
+            },
+        )?);
     }
     for u in &plan.uncoverable {
         out.stderr
@@ -152,12 +155,7 @@ fn run_planner(
     planner: Planner,
     options: &PlanOptions,
 ) -> Result<(Plan, Option<argus_core::Trace>), CliError> {
-    let slice = match planner {
-        Planner::Auto => scenario.is_3d(),
-        Planner::Flat(_) => false,
-        Planner::Slice => true,
-    };
-    if slice {
+    if planner.slices(scenario) {
         let options = argus_3d::Options {
             eps_a: options.eps_a,
             eps_r: options.eps_r,
@@ -211,6 +209,29 @@ pub fn check(scenario: &Scenario, plan: &Plan) -> Verification {
     } else {
         verify_plan(scenario, plan)
     }
+}
+
+/// Record `scenario` and `plan` (verified with [`check`]), then what `extra` logs; the
+/// one-line summary for stderr.
+fn record(
+    (sink, options): &(Sink, RecordOptions),
+    scenario: &Scenario,
+    plan: &Plan,
+    depot: Option<glam::DVec3>,
+    extra: impl FnOnce(&Recording) -> Result<(), CliError>,
+) -> Result<String, CliError> {
+    let t0 = Instant::now();
+    let verification = check(scenario, plan);
+    let rec = Recording::open(sink, &scenario.name, *options)?;
+    rec.scenario(scenario, Some(&verification))?;
+    rec.plan(scenario, plan, &verification, depot)?;
+    extra(&rec)?;
+    rec.finish()?;
+    Ok(format!(
+        "recording: {} in {:.1} ms\n",
+        describe(sink),
+        t0.elapsed().as_secs_f64() * 1e3
+    ))
 }
 
 /// The fleet's depot (the origin without a fleet section, as `argus plan --drones` assumes).
@@ -387,19 +408,14 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     };
     out.stderr
         .push_str(&sim_summary(&scenario, &plan, &report, wall));
-    if let Some((sink, options)) = &args.recording {
-        let t0 = Instant::now();
-        let verification = check(&scenario, &plan);
-        let rec = Recording::open(sink, &scenario.name, *options)?;
-        rec.scenario(&scenario, Some(&verification))?;
-        rec.plan(&scenario, &plan, &verification, Some(fleet.depot))?;
-        rec.simulation(&scenario, &plan, &report)?;
-        rec.finish()?;
-        out.stderr.push_str(&format!(
-            "recording: {} in {:.1} ms\n",
-            describe(sink),
-            t0.elapsed().as_secs_f64() * 1e3
-        ));
+    if let Some(recording) = &args.recording {
+        out.stderr.push_str(&record(
+            recording,
+            &scenario,
+            &plan,
+            Some(fleet.depot),
+            |rec| rec.simulation(&scenario, &plan, &report),
+        )?);
     }
     if let Some(path) = &args.mcap {
         crate::mcap::write(path, &scenario, &report)?;
@@ -409,11 +425,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     if let Some(path) = &args.output {
         write_or_print(Some(path), to_json(&plan), &mut out)?;
     }
-    let mut visited: Vec<usize> = report.captures.iter().map(|c| c.camera).collect();
-    visited.sort_unstable();
-    visited.dedup();
-    let ok =
-        report.completed && report.collisions.is_empty() && visited.len() == plan.cameras.len();
+    let ok = report.completed
+        && report.collisions.is_empty()
+        && report.viewpoints_visited().len() == plan.cameras.len();
     out.code = if ok { 0 } else { 1 };
     Ok(out)
 }
@@ -434,12 +448,7 @@ fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64)
     let coverable = s.targets.len() - plan.uncoverable.len();
     text.push_str(&format!(
         "viewpoints visited: {} of {}; targets captured (checked from the actual poses): {} of {}; collisions: {}\n",
-        {
-            let mut v: Vec<usize> = r.captures.iter().map(|c| c.camera).collect();
-            v.sort_unstable();
-            v.dedup();
-            v.len()
-        },
+        r.viewpoints_visited().len(),
         plan.cameras.len(),
         r.captured().len(),
         coverable,
