@@ -13,75 +13,11 @@
 //! candidate generator samples them. The full CPF (occlusion areas removed) is not needed for
 //! BCPF sampling: the coverage predicate rejects occluded candidates.
 
+pub use crate::geometry::Curve;
 use crate::geometry::{angle_between, point_segment_distance, polar, Segment};
 use crate::model::{Camera, Target};
 use glam::DVec2;
 use std::f64::consts::{FRAC_PI_2, PI};
-
-/// One piece of a BCPF boundary: a circular arc or a straight segment.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Curve {
-    /// Points `centre + radius·(cos t, sin t)` for `t` from `start` over `sweep` (signed,
-    /// radians; negative is clockwise).
-    Arc {
-        /// Centre.
-        centre: DVec2,
-        /// Radius.
-        radius: f64,
-        /// Angle of the first point.
-        start: f64,
-        /// Signed angular extent.
-        sweep: f64,
-    },
-    /// The segment from `a` to `b`.
-    Line {
-        /// First point.
-        a: DVec2,
-        /// Last point.
-        b: DVec2,
-    },
-}
-
-impl Curve {
-    /// Arc length.
-    pub fn length(&self) -> f64 {
-        match *self {
-            Curve::Arc { radius, sweep, .. } => radius * sweep.abs(),
-            Curve::Line { a, b } => a.distance(b),
-        }
-    }
-
-    /// Point at parameter `s ∈ [0, 1]`.
-    pub fn at(&self, s: f64) -> DVec2 {
-        match *self {
-            Curve::Arc {
-                centre,
-                radius,
-                start,
-                sweep,
-            } => {
-                let t = start + sweep * s;
-                centre + DVec2::new(t.cos(), t.sin()) * radius
-            }
-            Curve::Line { a, b } => a + (b - a) * s,
-        }
-    }
-
-    /// Points along the curve at arc-length spacing at most `step`, both ends included.
-    ///
-    /// ```
-    /// use argus_core::bcpf::Curve;
-    /// use glam::DVec2;
-    /// let quarter = Curve::Arc { centre: DVec2::ZERO, radius: 2.0, start: 0.0, sweep: std::f64::consts::FRAC_PI_2 };
-    /// let pts: Vec<_> = quarter.sample(0.5).collect();
-    /// assert_eq!(pts.len(), 8); // length π ≈ 3.14 → 7 steps
-    /// assert!((pts[7] - DVec2::new(0.0, 2.0)).length() < 1e-12);
-    /// ```
-    pub fn sample(&self, step: f64) -> impl Iterator<Item = DVec2> + '_ {
-        let k = (self.length() / step).ceil().clamp(1.0, 1e6) as usize;
-        (0..=k).map(move |i| self.at(i as f64 / k as f64))
-    }
-}
 
 /// The BCPF of one target under one camera model.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -311,6 +311,14 @@ impl<'s> Coverage<'s> {
         View { position: p, near }
     }
 
+    /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index
+    /// (targets first, then obstacle edges): what the CPF construction cuts fields with.
+    pub fn occluders_near(&self, p: DVec2, r: f64) -> Vec<(Segment, Occluder)> {
+        let mut near = Vec::new();
+        self.grid.near(p, r, &mut near);
+        near.iter().map(|&i| self.occluders[i as usize]).collect()
+    }
+
     /// Every condition but the heading, for the camera at the view's position: range, facing,
     /// occlusion. On success, the directions in which the feature is seen. (Whether the
     /// position is inside a closed obstacle is [`Coverage::inside_obstacle`]'s question.)

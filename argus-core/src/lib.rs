@@ -29,6 +29,7 @@
 pub mod bcpf;
 pub mod candidates;
 pub mod coverage;
+pub mod cpf;
 pub mod file;
 pub mod generate;
 pub mod geometry;

@@ -1,7 +1,7 @@
 //! The planner: candidates → angular sweep → greedy set cover → plan (paper §6).
 
 use crate::bcpf::Bcpf;
-use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, GridSampling};
+use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensive, GridSampling};
 use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
@@ -21,6 +21,9 @@ pub enum Method {
     Bcpf,
     /// The uniform grid baseline (paper §7.2), spacing [`PlanOptions::grid_eps`].
     Grid,
+    /// The comprehensive discretisation (paper §6.1.1): greedy over it is the O(log n)
+    /// approximation. O(N⁴) candidates: for small scenarios.
+    Approx,
 }
 
 impl Method {
@@ -29,6 +32,7 @@ impl Method {
         match self {
             Method::Bcpf => "bcpf",
             Method::Grid => "grid",
+            Method::Approx => "approx",
         }
     }
 }
@@ -45,8 +49,9 @@ impl FromStr for Method {
         match s {
             "bcpf" => Ok(Method::Bcpf),
             "grid" => Ok(Method::Grid),
+            "approx" => Ok(Method::Approx),
             other => Err(format!(
-                "unknown method \"{other}\"; expected one of: bcpf, grid"
+                "unknown method \"{other}\"; expected one of: bcpf, grid, approx"
             )),
         }
     }
@@ -181,6 +186,7 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
             eps: options.grid_eps,
         }
         .candidates(scenario),
+        Method::Approx => Comprehensive::default().candidates(scenario),
     };
     let (mut plan, trace) = select(scenario, candidates, options.method.name(), options.heading);
     if options.timings {

@@ -35,9 +35,10 @@ enum Command {
     Plan {
         /// Scenario file (argus-scenario/1 JSON).
         scenario: PathBuf,
-        /// Planner: bcpf (2D BCPF sampling), grid (the 2D uniform grid baseline) or slice (3D:
-        /// one 2D problem per flying altitude) [default: slice when a target or obstacle has a
-        /// height, else bcpf].
+        /// Planner: bcpf (2D BCPF sampling), approx (2D comprehensive discretisation, the
+        /// O(log n) approximation; small scenarios), grid (the 2D uniform grid baseline) or
+        /// slice (3D: one 2D problem per flying altitude) [default: slice when a target or
+        /// obstacle has a height, else bcpf].
         #[arg(long, value_parser = parse_method)]
         method: Option<Planner>,
         /// 3D: flying altitudes MIN:MAX:STEP, metres, or a single altitude H (overrides the
@@ -276,10 +277,9 @@ fn parse_heading(s: &str) -> Result<HeadingRule, String> {
 fn parse_method(s: &str) -> Result<Planner, String> {
     match s {
         "slice" => Ok(Planner::Slice),
-        other => other
-            .parse::<Method>()
-            .map(Planner::Flat)
-            .map_err(|_| format!("unknown method \"{other}\"; expected one of: bcpf, grid, slice")),
+        other => other.parse::<Method>().map(Planner::Flat).map_err(|_| {
+            format!("unknown method \"{other}\"; expected one of: bcpf, approx, grid, slice")
+        }),
     }
 }
 

@@ -5,9 +5,11 @@
 //! can never make a plan wrong, only better or worse.
 
 mod bcpf;
+mod comprehensive;
 mod grid;
 
 pub use self::bcpf::BcpfSampling;
+pub use self::comprehensive::{aov_arcs, Comprehensive};
 pub use self::grid::GridSampling;
 
 use crate::model::Scenario;
