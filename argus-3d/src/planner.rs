@@ -8,7 +8,7 @@ use crate::slice::ranges;
 use crate::sweep::{sweep, Configuration3};
 use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
-use argus_core::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
+use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
 use argus_core::geometry::normalize_signed;
 use argus_core::planner::{failure_key, tally};
 use argus_core::set_cover::{greedy, CandidateSet};
@@ -145,6 +145,15 @@ pub struct Candidate3 {
 /// assert!(argus_3d::verify(&s, &p).passed());
 /// ```
 pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
+    plan_with_set_system(scenario, options).map(|(plan, _)| plan)
+}
+
+/// [`plan`], also returning the configurations the cameras were selected from (after merging
+/// the slices), for `argus plan --dump-set-system`.
+pub fn plan_with_set_system(
+    scenario: &Scenario,
+    options: &Options,
+) -> Result<(Plan, SetSystem), PlanError> {
     if !(options.eps_a > 0.0 && options.eps_a.is_finite()) {
         return Err(PlanError::InvalidOption {
             option: "eps-a",
@@ -178,6 +187,15 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
         .collect();
     let n = scenario.targets.len();
     let chosen = greedy(n, &sets);
+    let mut set_system = SetSystem::new(scenario);
+    for c in &kept {
+        set_system.push(
+            c.position.to_array().into(),
+            c.pan_deg,
+            Some(c.tilt_deg),
+            &c.covers,
+        );
+    }
     let mut coverable = vec![false; n];
     for c in &kept {
         for &t in &c.covers {
@@ -209,7 +227,7 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
             reason: explain_uncoverable(&coverage, &candidates, t),
         })
         .collect();
-    Ok(Plan {
+    let plan = Plan {
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
         method: METHOD.to_string(),
@@ -219,9 +237,11 @@ pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
             candidates: candidates.len(),
             configurations: swept,
             seconds: options.timings.then(|| started.elapsed().as_secs_f64()),
+            ..Default::default()
         },
         routes: Vec::new(),
-    })
+    };
+    Ok((plan, set_system))
 }
 
 /// Candidates of every slice: for each altitude and target, BCPF sampling with the slice's

@@ -8,9 +8,12 @@
 //! * [`model`] — the data: [`Target`], [`Obstacle`], [`Camera`], [`Scenario`].
 //! * [`coverage`] — the full-coverage predicate, the single source of truth ([`Coverage`]).
 //! * [`bcpf`] — the Basic Camera Placement Field of a target (arcs kept as arcs).
-//! * [`candidates`] — spatial discretisers (BCPF sampling).
+//! * [`candidates`] — spatial discretisers: BCPF sampling, the comprehensive discretisation
+//!   (the O(log n) approximation), the grid baseline.
 //! * [`sweep`] — the angular sweep: maximal target subsets per location.
-//! * [`set_cover`] — greedy selection with the deviation tie-break.
+//! * [`cpf`] — the exact Camera Placement Field (occlusion areas cut out, arcs kept as arcs).
+//! * [`set_cover`] — greedy selection with the deviation tie-break, and the exact optimum.
+//! * [`point`] — the point-model baseline ("blips on the radar").
 //! * [`planner`] — [`plan`], tying it together; [`verify()`] checks a plan.
 //! * [`file`](mod@file) — scenario and plan files; [`generate`] — random scenarios (paper §7.2).
 //!
@@ -35,6 +38,7 @@ pub mod generate;
 pub mod geometry;
 pub mod model;
 pub mod planner;
+pub mod point;
 pub mod set_cover;
 pub mod spatial;
 pub mod sweep;

@@ -5,7 +5,7 @@ use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensi
 use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
-use crate::set_cover::{greedy, CandidateSet};
+use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{sweep_with, Configuration, HeadingRule};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
@@ -24,6 +24,12 @@ pub enum Method {
     /// The comprehensive discretisation (paper §6.1.1): greedy over it is the O(log n)
     /// approximation. O(N⁴) candidates: for small scenarios.
     Approx,
+    /// The comprehensive candidates with the set cover solved to optimality (an integer
+    /// program) instead of greedily; time-limited by [`PlanOptions::time_limit`].
+    Exact,
+    /// The point-model baseline ([`crate::point`], paper §7.1): targets as blips, no facing,
+    /// width or occlusion. Its plans claim covers the real predicate rejects, on purpose.
+    Point,
 }
 
 impl Method {
@@ -33,6 +39,8 @@ impl Method {
             Method::Bcpf => "bcpf",
             Method::Grid => "grid",
             Method::Approx => "approx",
+            Method::Exact => "exact",
+            Method::Point => crate::point::METHOD,
         }
     }
 }
@@ -50,8 +58,10 @@ impl FromStr for Method {
             "bcpf" => Ok(Method::Bcpf),
             "grid" => Ok(Method::Grid),
             "approx" => Ok(Method::Approx),
+            "exact" => Ok(Method::Exact),
+            "point" => Ok(Method::Point),
             other => Err(format!(
-                "unknown method \"{other}\"; expected one of: bcpf, grid, approx"
+                "unknown method \"{other}\"; expected one of: bcpf, grid, approx, exact, point"
             )),
         }
     }
@@ -72,6 +82,9 @@ pub struct PlanOptions {
     pub heading: HeadingRule,
     /// Record the planning time in `stats.seconds` (makes the output vary run to run).
     pub timings: bool,
+    /// `exact`: stop the integer program after this many seconds (the plan then says
+    /// `optimal: false`); `None` waits for the proof.
+    pub time_limit: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -83,6 +96,7 @@ impl Default for PlanOptions {
             grid_eps: 5.0,
             heading: HeadingRule::F1,
             timings: false,
+            time_limit: None,
         }
     }
 }
@@ -98,6 +112,9 @@ pub enum PlanError {
         /// What is wrong.
         message: String,
     },
+    /// The exact set cover's solver failed.
+    #[error("{0}")]
+    Solver(String),
 }
 
 /// Plan the fewest drones that fully cover every coverable target of `scenario`.
@@ -137,6 +154,9 @@ pub struct Trace {
     pub candidate_cover: Vec<u32>,
     /// One entry per chosen camera, in the order chosen.
     pub steps: Vec<GreedyStep>,
+    /// The configurations selected from: one per distinct set of covered targets (the one
+    /// with the least deviation), in sweep order.
+    pub set_system: Vec<Configuration>,
 }
 
 /// One round of the greedy selection.
@@ -167,6 +187,14 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
             });
         }
     }
+    if let Some(t) = options.time_limit {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(PlanError::InvalidOption {
+                option: "time_limit",
+                message: format!("is {t}, must be a non-negative number of seconds"),
+            });
+        }
+    }
     if !(options.grid_eps.is_finite() && options.grid_eps > 0.0) {
         return Err(PlanError::InvalidOption {
             option: "eps",
@@ -186,22 +214,55 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
             eps: options.grid_eps,
         }
         .candidates(scenario),
-        Method::Approx => Comprehensive::default().candidates(scenario),
+        Method::Approx | Method::Exact => Comprehensive::default().candidates(scenario),
+        Method::Point => {
+            let mut plan = crate::point::plan(scenario, options.eps_a);
+            if options.timings {
+                plan.stats.seconds = Some(started.elapsed().as_secs_f64());
+            }
+            return Ok((plan, Trace::default()));
+        }
     };
-    let (mut plan, trace) = select(scenario, candidates, options.method.name(), options.heading);
+    let selector = match options.method {
+        Method::Exact => Selector::Exact {
+            time_limit: options.time_limit,
+        },
+        _ => Selector::Greedy,
+    };
+    let (mut plan, trace) = select(
+        scenario,
+        candidates,
+        options.method.name(),
+        options.heading,
+        selector,
+    )?;
     if options.timings {
         plan.stats.seconds = Some(started.elapsed().as_secs_f64());
     }
     Ok((plan, trace))
 }
 
-/// Sweep every candidate, select greedily, and write the plan. Shared by every method.
+/// How the configurations are chosen from.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Selector {
+    /// Greedy set cover with the deviation tie-break (paper §6.3).
+    #[default]
+    Greedy,
+    /// The optimum cover ([`crate::set_cover::exact`]), within a time limit in seconds.
+    Exact {
+        /// Seconds; `None` waits for the proof.
+        time_limit: Option<f64>,
+    },
+}
+
+/// Sweep every candidate, select, and write the plan. Shared by every method.
 pub fn select(
     scenario: &Scenario,
     candidates: Vec<Candidate>,
     method: &str,
     heading: HeadingRule,
-) -> (Plan, Trace) {
+    selector: Selector,
+) -> Result<(Plan, Trace), PlanError> {
     let coverage = Coverage::new(scenario);
     let per_candidate: Vec<Vec<Configuration>> = candidates
         .par_iter()
@@ -233,7 +294,14 @@ pub fn select(
             cost: configurations[i].deviation,
         })
         .collect();
-    let chosen = greedy(scenario.targets.len(), &sets);
+    let (chosen, lower_bound, optimal) = match selector {
+        Selector::Greedy => (greedy(scenario.targets.len(), &sets), None, None),
+        Selector::Exact { time_limit } => {
+            let best = exact(scenario.targets.len(), &sets, time_limit)
+                .map_err(|e| PlanError::Solver(e.to_string()))?;
+            (best.chosen, Some(best.lower_bound), Some(best.optimal))
+        }
+    };
 
     let mut coverable = vec![false; scenario.targets.len()];
     for c in &configurations {
@@ -296,15 +364,22 @@ pub fn select(
             candidates: candidates.len(),
             configurations: configurations.len(),
             seconds: None,
+            lower_bound,
+            optimal,
         },
         routes: Vec::new(),
     };
+    let set_system = distinct
+        .iter()
+        .map(|&i| configurations[i].clone())
+        .collect();
     let trace = Trace {
         candidates,
         candidate_cover,
         steps,
+        set_system,
     };
-    (plan, trace)
+    Ok((plan, trace))
 }
 
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see

@@ -1,4 +1,5 @@
-//! Greedy set cover (paper §6.3, the *configuration selector*).
+//! Set cover (paper §6.3, the *configuration selector*): greedy, and the exact optimum
+//! ([`exact()`]).
 //!
 //! Each round takes the set that covers the most still-uncovered elements; among equal gains
 //! the one with the least cost (the configurations' total deviation f1), then the lowest index,
@@ -6,6 +7,10 @@
 //! priority queue re-evaluates just the sets that reach the top: the selection is identical to
 //! the plain greedy's. Greedy over a comprehensive set system is within `H(n) ≤ 1 + ln n` of
 //! the optimum (Chvátal 1979).
+
+mod exact;
+
+pub use exact::{exact, ExactCover, ExactError};
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;

@@ -3,7 +3,7 @@
 use crate::recording::{Options as RecordOptions, Recording, Sink};
 use crate::{CliError, Output};
 use argus_3d::generate::{plaza, PlazaOptions};
-use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic};
+use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic, SetSystem};
 use argus_core::generate::{generate as generate_scenario, GenerateOptions};
 use argus_core::model::{Altitudes, Fleet};
 use argus_core::{
@@ -50,6 +50,8 @@ pub struct PlanArgs {
     pub preferred_altitude: Option<f64>,
     /// Where to write the plan; standard output when `None`.
     pub output: Option<PathBuf>,
+    /// Where to write the set system selected from, if anywhere.
+    pub dump_set_system: Option<PathBuf>,
     /// Route this many drones over the cameras (overrides the scenario's `fleet.drones`).
     pub drones: Option<usize>,
     /// Routing objective (overrides the scenario's `fleet.objective`).
@@ -91,7 +93,7 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         scenario.altitudes.preferred = Some(h);
     }
     let started = Instant::now();
-    let (mut plan, trace) = run_planner(&scenario, args.planner, &args.options)?;
+    let (mut plan, trace, set_system) = run_planner(&scenario, args.planner, &args.options)?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let fleet = match (&scenario.fleet, args.drones) {
         (Some(f), k) => Some(Fleet {
@@ -112,9 +114,14 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         fleet_summary = crate::fleet::route_plan(&mut plan, &f, args.seed)?;
     }
     let json = to_json(&plan);
+    let bound = match (plan.stats.lower_bound, plan.stats.optimal) {
+        (Some(lb), Some(true)) => format!("; proven optimal (LP bound {lb})"),
+        (Some(lb), _) => format!("; not proven optimal in the time limit (LP bound {lb})"),
+        _ => String::new(),
+    };
     let mut out = Output {
         stderr: format!(
-            "{}: {} drones for {} targets ({} uncoverable); {} candidates, {} configurations; {:.1} ms\n",
+            "{}: {} drones for {} targets ({} uncoverable); {} candidates, {} configurations; {:.1} ms{bound}\n",
             plan.method,
             plan.cameras.len(),
             scenario.targets.len(),
@@ -125,6 +132,15 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         ),
         ..Output::default()
     };
+    if let Some(path) = &args.dump_set_system {
+        write_file(path, &to_json(&set_system))?;
+        out.stderr.push_str(&format!(
+            "set system: {} configurations over {} targets written to {}\n",
+            set_system.configurations.len(),
+            set_system.targets.len(),
+            path.display()
+        ));
+    }
     out.stderr.push_str(&fleet_summary);
     if let Some(recording) = &args.recording {
         let depot = (!plan.routes.is_empty()).then(|| scenario_depot(&scenario));
@@ -154,7 +170,7 @@ fn run_planner(
     scenario: &Scenario,
     planner: Planner,
     options: &PlanOptions,
-) -> Result<(Plan, Option<argus_core::Trace>), CliError> {
+) -> Result<(Plan, Option<argus_core::Trace>, SetSystem), CliError> {
     if planner.slices(scenario) {
         let options = argus_3d::Options {
             eps_a: options.eps_a,
@@ -162,8 +178,9 @@ fn run_planner(
             timings: options.timings,
             ..Default::default()
         };
-        let plan = argus_3d::plan(scenario, &options).map_err(CliError::input)?;
-        Ok((plan, None))
+        let (plan, set_system) =
+            argus_3d::plan_with_set_system(scenario, &options).map_err(CliError::input)?;
+        Ok((plan, None, set_system))
     } else {
         let options = PlanOptions {
             method: match planner {
@@ -173,7 +190,8 @@ fn run_planner(
             ..options.clone()
         };
         let (plan, trace) = plan_traced(scenario, &options).map_err(CliError::input)?;
-        Ok((plan, Some(trace)))
+        let set_system = SetSystem::planar(scenario, &trace.set_system);
+        Ok((plan, Some(trace), set_system))
     }
 }
 
@@ -287,15 +305,20 @@ pub fn schema() -> Output {
 
 fn write_or_print(path: Option<&Path>, text: String, out: &mut Output) -> Result<(), CliError> {
     match path {
-        Some(p) => write_atomic(p, text.as_bytes()).map_err(|e| CliError {
-            code: 2,
-            message: format!("{}: cannot write: {e}", p.display()),
-        }),
+        Some(p) => write_file(p, &text),
         None => {
             out.stdout = text;
             Ok(())
         }
     }
+}
+
+/// Write `text` to `path` atomically (all of it or nothing).
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    write_atomic(path, text.as_bytes()).map_err(|e| CliError {
+        code: 2,
+        message: format!("{}: cannot write: {e}", path.display()),
+    })
 }
 
 /// Arguments of `argus simulate`.
@@ -331,7 +354,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     }
     let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
     let started = Instant::now();
-    let (mut plan, _) = run_planner(&scenario, Planner::Auto, &PlanOptions::default())?;
+    let (mut plan, ..) = run_planner(&scenario, Planner::Auto, &PlanOptions::default())?;
     let mut fleet = match &scenario.fleet {
         Some(f) => f.clone(),
         None => Fleet {

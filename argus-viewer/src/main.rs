@@ -36,7 +36,9 @@ enum Command {
         /// Scenario file (argus-scenario/1 JSON).
         scenario: PathBuf,
         /// Planner: bcpf (2D BCPF sampling), approx (2D comprehensive discretisation, the
-        /// O(log n) approximation; small scenarios), grid (the 2D uniform grid baseline) or
+        /// O(log n) approximation; small scenarios), exact (the optimum cover of approx's
+        /// configurations, an integer program), grid (the 2D uniform grid baseline), point (the
+        /// point-model baseline: its covers are claims, `argus verify` shows which are false) or
         /// slice (3D: one 2D problem per flying altitude) [default: slice when a target or
         /// obstacle has a height, else bcpf].
         #[arg(long, value_parser = parse_method)]
@@ -69,6 +71,14 @@ enum Command {
         /// Record the planning time in stats.seconds (the file then differs run to run).
         #[arg(long)]
         timings: bool,
+        /// exact: stop the integer program after S seconds; the plan then says whether it is
+        /// proven optimal (stats.optimal) [default: no limit].
+        #[arg(long, value_name = "S")]
+        time_limit: Option<f64>,
+        /// Also write the configurations the cameras were selected from, as JSON
+        /// ({"targets": [...], "configurations": [{"position", "heading_deg", "covers"}]}).
+        #[arg(long, value_name = "FILE")]
+        dump_set_system: Option<PathBuf>,
         /// Route this many drones over the planned cameras (overrides the scenario's
         /// fleet.drones; without a fleet section the depot is the origin).
         #[arg(long, value_name = "K")]
@@ -278,7 +288,7 @@ fn parse_method(s: &str) -> Result<Planner, String> {
     match s {
         "slice" => Ok(Planner::Slice),
         other => other.parse::<Method>().map(Planner::Flat).map_err(|_| {
-            format!("unknown method \"{other}\"; expected one of: bcpf, approx, grid, slice")
+            format!("unknown method \"{other}\"; expected one of: bcpf, approx, exact, grid, point, slice")
         }),
     }
 }
@@ -342,6 +352,8 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             eps_r,
             output,
             timings,
+            time_limit,
+            dump_set_system,
             drones,
             objective,
             seed,
@@ -358,8 +370,10 @@ fn run(cli: Cli) -> Result<Output, CliError> {
                 grid_eps: eps,
                 heading,
                 timings,
+                time_limit,
             },
             output,
+            dump_set_system,
             drones,
             objective,
             seed,

@@ -13,10 +13,11 @@
 //!
 //! Every region of positions that covers one subset of targets is bounded by these curves, so
 //! it has a vertex in `P` (Theorem 2). A vertex lies *on* constraint boundaries, where rounding
-//! decides; so each vertex is offered together with one point [`Comprehensive::nudge`]` · r_max`
-//! away inside each of the (up to) four sectors the two crossing curves make around it
-//! ([`Vertex::probes`]). One of those lies in the region itself unless the region is thinner
-//! than the nudge. The angular sweep then finds the maximal configurations at each, and the
+//! decides, and where a camera would lose its targets to the smallest error (paper §8.4); so
+//! each vertex is replaced by one point [`Comprehensive::nudge`]` · r_max` away inside each of
+//! the (up to) four sectors the two crossing curves make around it ([`Vertex::probes`]). One of
+//! those lies in the region itself unless the region is thinner than the nudge: regions of no
+//! area (a single point, a curve) are given up, as no real camera could hold them. The angular sweep then finds the maximal configurations at each, and the
 //! coverage predicate checks them, as for every generator.
 //!
 //! With θ ≥ 180° no pair of points constrains the view (any two directions fit), so no AOV arcs
@@ -127,7 +128,7 @@ impl CandidateGenerator for Comprehensive {
         let mut seen = HashSet::new();
         let mut out = Vec::new();
         for (v, source) in self.vertices(scenario) {
-            for position in v.probes(delta) {
+            for position in v.probes(delta).into_iter().skip(1) {
                 let key = (
                     (position.x / cell).round() as i64,
                     (position.y / cell).round() as i64,

@@ -8,6 +8,7 @@
 mod error;
 mod plan_file;
 mod scenario_file;
+mod set_system;
 mod validate;
 
 pub use error::{InputError, Problem};
@@ -16,6 +17,7 @@ pub use scenario_file::{
     scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, ScenarioFile, TargetSpec,
     VehicleSpec, FLEET_OBJECTIVES, SCENARIO_FORMAT,
 };
+pub use set_system::{SetConfiguration, SetSystem};
 pub use validate::{check_plan, validate_scenario};
 
 use crate::model::Scenario;

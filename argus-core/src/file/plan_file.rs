@@ -74,7 +74,7 @@ pub struct Uncoverable {
 }
 
 /// Figures about the planning run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Stats {
     /// Candidate locations evaluated.
@@ -85,6 +85,14 @@ pub struct Stats {
     /// are reproducible byte for byte.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seconds: Option<f64>,
+    /// `exact` only: a proven lower bound on the number of cameras (the LP relaxation of the
+    /// set cover over the same configurations, rounded up).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower_bound: Option<usize>,
+    /// `exact` only: whether the cameras are proven the fewest among these configurations
+    /// (false when the time limit cut the search short).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimal: Option<bool>,
 }
 
 /// A camera position: `[x, y]` (2D) or `[x, y, z]` (3D) on disk.

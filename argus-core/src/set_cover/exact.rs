@@ -1,0 +1,252 @@
+//! The optimum set cover, as an integer program (beyond the paper).
+//!
+//! Minimise `Σ x_s` over binary `x_s`, one per set, subject to `Σ_{s ∋ e} x_s ≥ 1` for every
+//! element some set covers. Before solving, sets contained in another set are removed (an
+//! optimum never needs them). The greedy cover is the solver's starting incumbent, and the LP
+//! relaxation (every `x_s ∈ [0, 1]`), rounded up, is a lower bound that proves the greedy
+//! optimal outright when the two meet. The solver is microlp through `good_lp` (pure Rust,
+//! branch and bound on the dual simplex): no C++ toolchain needed.
+//!
+//! Determinism: the model is built in a fixed order, so a solve that finishes within its time
+//! limit gives the same cover every run; one cut short by the limit depends on the machine's
+//! speed (and says so: `optimal: false`).
+
+use super::{greedy, CandidateSet};
+use good_lp::{
+    constraint, microlp, variable, variables, Expression, ResolutionError, Solution,
+    SolutionStatus, SolverModel, Variable, WithInitialSolution, WithTimeLimit,
+};
+
+/// The result of [`exact`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactCover {
+    /// Indices of the chosen sets, in greedy order among themselves.
+    pub chosen: Vec<usize>,
+    /// A proven lower bound on the number of sets of any cover (the LP relaxation, rounded
+    /// up).
+    pub lower_bound: usize,
+    /// Whether `chosen` is proven optimal.
+    pub optimal: bool,
+}
+
+/// Why the integer program could not be solved.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("set cover solver: {0}")]
+pub struct ExactError(String);
+
+/// The fewest sets covering every coverable element of `0..universe` (elements no set covers
+/// stay uncovered), within `time_limit` seconds if given; costs are ignored except to order
+/// the result.
+///
+/// ```
+/// use argus_core::set_cover::{exact, greedy, CandidateSet};
+/// // Greedy takes the biggest set first and then needs two more; two sets suffice.
+/// let sets = [
+///     CandidateSet { elements: &[0, 1, 2], cost: 0.0 },
+///     CandidateSet { elements: &[3, 4, 5], cost: 0.0 },
+///     CandidateSet { elements: &[0, 1, 3, 4], cost: 0.0 },
+/// ];
+/// assert_eq!(greedy(6, &sets).len(), 3);
+/// let best = exact(6, &sets, None).unwrap();
+/// assert_eq!(best.chosen.len(), 2);
+/// assert!(best.optimal && best.lower_bound == 2);
+/// ```
+pub fn exact(
+    universe: usize,
+    sets: &[CandidateSet<'_>],
+    time_limit: Option<f64>,
+) -> Result<ExactCover, ExactError> {
+    let kept = undominated(universe, sets);
+    let kept_sets: Vec<CandidateSet<'_>> = kept.iter().map(|&i| sets[i]).collect();
+    let incumbent = greedy(universe, &kept_sets);
+    let mut rows: Vec<Vec<usize>> = vec![Vec::new(); universe];
+    for (k, s) in kept_sets.iter().enumerate() {
+        for &e in s.elements {
+            rows[e as usize].push(k);
+        }
+    }
+    rows.retain(|r| !r.is_empty());
+    let finish = |chosen: Vec<usize>, lower_bound: usize, optimal: bool| {
+        let subset: Vec<CandidateSet<'_>> = chosen.iter().map(|&k| kept_sets[k]).collect();
+        let chosen = greedy(universe, &subset)
+            .into_iter()
+            .map(|g| kept[chosen[g]])
+            .collect();
+        ExactCover {
+            chosen,
+            lower_bound,
+            optimal,
+        }
+    };
+    if rows.is_empty() {
+        return Ok(finish(Vec::new(), 0, true));
+    }
+
+    let lp = solve(kept.len(), &rows, false, None, None)?;
+    let lower_bound = (lp.0.iter().sum::<f64>() - 1e-6).ceil().max(1.0) as usize;
+    if incumbent.len() <= lower_bound {
+        return Ok(finish(incumbent, lower_bound, true));
+    }
+    let (values, optimal) = solve(kept.len(), &rows, true, Some(&incumbent), time_limit)?;
+    let chosen: Vec<usize> = (0..kept.len()).filter(|&k| values[k] > 0.5).collect();
+    // A solver stopped early may return a worse cover than the greedy one it started from.
+    let chosen = if chosen.len() <= incumbent.len() {
+        chosen
+    } else {
+        incumbent
+    };
+    let optimal = optimal || chosen.len() <= lower_bound;
+    Ok(finish(chosen, lower_bound, optimal))
+}
+
+/// Solve the covering program over `columns` variables; binary when `integer`, else in
+/// `[0, 1]`. Returns the values and whether optimality was proven.
+fn solve(
+    columns: usize,
+    rows: &[Vec<usize>],
+    integer: bool,
+    start: Option<&[usize]>,
+    time_limit: Option<f64>,
+) -> Result<(Vec<f64>, bool), ExactError> {
+    let mut vars = variables!();
+    let x: Vec<Variable> = (0..columns)
+        .map(|_| {
+            if integer {
+                vars.add(variable().binary())
+            } else {
+                vars.add(variable().min(0.0).max(1.0))
+            }
+        })
+        .collect();
+    let objective: Expression = x.iter().sum();
+    let mut model = vars.minimise(objective).using(microlp);
+    for row in rows {
+        let lhs: Expression = row.iter().map(|&k| x[k]).sum();
+        model = model.with(constraint!(lhs >= 1));
+    }
+    if let Some(start) = start {
+        let mut on = vec![0.0; columns];
+        for &k in start {
+            on[k] = 1.0;
+        }
+        model = model.with_initial_solution(x.iter().copied().zip(on));
+    }
+    if let Some(limit) = time_limit {
+        model = model.with_time_limit(limit);
+    }
+    let solution = model
+        .solve()
+        .map_err(|e: ResolutionError| ExactError(e.to_string()))?;
+    let optimal = matches!(solution.status(), SolutionStatus::Optimal);
+    Ok((x.iter().map(|&v| solution.value(v)).collect(), optimal))
+}
+
+/// Indices of the sets not contained in another one (of equal sets, the cheapest, then the
+/// first), ascending.
+fn undominated(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
+    let words = universe.div_ceil(64).max(1);
+    let bits: Vec<Vec<u64>> = sets
+        .iter()
+        .map(|s| {
+            let mut b = vec![0u64; words];
+            for &e in s.elements {
+                b[e as usize / 64] |= 1 << (e % 64);
+            }
+            b
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..sets.len())
+        .filter(|&i| !sets[i].elements.is_empty())
+        .collect();
+    order.sort_by(|&a, &b| {
+        sets[b]
+            .elements
+            .len()
+            .cmp(&sets[a].elements.len())
+            .then(sets[a].cost.total_cmp(&sets[b].cost))
+            .then(a.cmp(&b))
+    });
+    let mut kept: Vec<usize> = Vec::new();
+    for i in order {
+        let inside = |j: &usize| bits[i].iter().zip(&bits[*j]).all(|(a, b)| a & !b == 0);
+        if !kept.iter().any(inside) {
+            kept.push(i);
+        }
+    }
+    kept.sort_unstable();
+    kept
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The optimum by trying every subset, smallest first.
+    fn brute_force(universe: usize, sets: &[Vec<u32>]) -> usize {
+        let coverable: u64 = sets.iter().flatten().fold(0, |m, &e| m | 1 << e);
+        let masks: Vec<u64> = sets
+            .iter()
+            .map(|s| s.iter().fold(0, |m, &e| m | 1 << e))
+            .collect();
+        assert!(universe <= 64 && sets.len() <= 16);
+        (0u32..1 << sets.len())
+            .filter(|pick| {
+                (0..sets.len())
+                    .filter(|k| pick & (1 << k) != 0)
+                    .fold(0, |m, k| m | masks[k])
+                    == coverable
+            })
+            .map(|pick| pick.count_ones() as usize)
+            .min()
+            .unwrap()
+    }
+
+    #[test]
+    fn matches_brute_force_on_small_systems() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut beaten = 0;
+        for _ in 0..150 {
+            let universe = rng.random_range(1..20);
+            let owned: Vec<Vec<u32>> = (0..rng.random_range(1..14))
+                .map(|_| {
+                    let mut v: Vec<u32> = (0..rng.random_range(1..6))
+                        .map(|_| rng.random_range(0..universe as u32))
+                        .collect();
+                    v.sort_unstable();
+                    v.dedup();
+                    v
+                })
+                .collect();
+            let sets: Vec<_> = owned
+                .iter()
+                .map(|e| CandidateSet {
+                    elements: e,
+                    cost: 0.0,
+                })
+                .collect();
+            let best = exact(universe, &sets, None).unwrap();
+            let want = brute_force(universe, &owned);
+            assert_eq!(best.chosen.len(), want, "{owned:?}");
+            assert!(best.optimal && best.lower_bound <= want);
+            let mut covered: Vec<u32> = best
+                .chosen
+                .iter()
+                .flat_map(|&k| owned[k].iter().copied())
+                .collect();
+            covered.sort_unstable();
+            covered.dedup();
+            let mut all: Vec<u32> = owned.iter().flatten().copied().collect();
+            all.sort_unstable();
+            all.dedup();
+            assert_eq!(covered, all);
+            if greedy(universe, &sets).len() > want {
+                beaten += 1;
+            }
+        }
+        assert!(
+            beaten > 0,
+            "no instance where greedy is suboptimal: the test is too easy"
+        );
+    }
+}
