@@ -1,20 +1,23 @@
 //! BCPF planning on the paper's scenarios (§7.2): paper-large (80 targets, r_max 30) and 140
 //! random targets at the nominal values (100 × 100 m, θ = 100°, r_max = 30, ε_a = 0.1).
 //!
+//! The comprehensive discretisation (`approx`) and the exact optimum on 25 random targets
+//! (r_max 20, θ 100°: the paper's MATLAB needed over a minute), with BCPF sampling on the same
+//! scenario as the baseline in the same run.
+//!
 //! `cargo bench -p argus-core --bench plan`
 
 use argus_core::generate::{generate, GenerateOptions};
-use argus_core::{file, plan, PlanOptions, Scenario};
+use argus_core::{file, plan, Method, PlanOptions, Scenario};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::Path;
 
 fn random(targets: usize, seed: u64) -> Scenario {
-    let f = generate(&GenerateOptions {
-        targets,
-        seed,
-        ..GenerateOptions::default()
-    })
-    .expect("generate");
+    random_with(targets, seed, GenerateOptions::default())
+}
+
+fn random_with(targets: usize, seed: u64, o: GenerateOptions) -> Scenario {
+    let f = generate(&GenerateOptions { targets, seed, ..o }).expect("generate");
     file::validate_scenario(&f, "random").expect("valid")
 }
 
@@ -42,5 +45,29 @@ fn bench_plan(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_plan);
+fn bench_approx(c: &mut Criterion) {
+    let small = random_with(
+        25,
+        1,
+        GenerateOptions {
+            r_max: 20.0,
+            aov_deg: 100.0,
+            ..GenerateOptions::default()
+        },
+    );
+    let mut group = c.benchmark_group("comprehensive, 25 targets (r_max 20, θ 100°)");
+    group.sample_size(20);
+    for method in [Method::Bcpf, Method::Approx, Method::Exact] {
+        let options = PlanOptions {
+            method,
+            ..PlanOptions::default()
+        };
+        group.bench_function(method.name(), |b| {
+            b.iter(|| plan(&small, &options).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_plan, bench_approx);
 criterion_main!(benches);

@@ -6,7 +6,8 @@
 //! so the result is deterministic. Gains only shrink as elements get covered, so a lazy
 //! priority queue re-evaluates just the sets that reach the top: the selection is identical to
 //! the plain greedy's. Greedy over a comprehensive set system is within `H(n) ≤ 1 + ln n` of
-//! the optimum (Chvátal 1979).
+//! the optimum (Chvátal 1979). A final reverse-delete pass drops any chosen set that the later
+//! choices made redundant (which only lowers the count, so the bound still holds).
 
 mod exact;
 
@@ -92,7 +93,34 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         }
         chosen.push(fresh.index);
     }
+    drop_redundant(universe, sets, chosen)
+}
+
+/// Reverse delete: going from the last chosen set to the first, drop every set whose elements
+/// are all covered by the other sets still kept. Greedy's early picks can be made redundant by
+/// later ones; dropping them never uncovers anything.
+fn drop_redundant(universe: usize, sets: &[CandidateSet<'_>], chosen: Vec<usize>) -> Vec<usize> {
+    let mut count = vec![0u32; universe];
+    for &i in &chosen {
+        for &e in sets[i].elements {
+            count[e as usize] += 1;
+        }
+    }
+    let mut keep = vec![true; chosen.len()];
+    for k in (0..chosen.len()).rev() {
+        let elements = sets[chosen[k]].elements;
+        if elements.iter().all(|&e| count[e as usize] > 1) {
+            keep[k] = false;
+            for &e in elements {
+                count[e as usize] -= 1;
+            }
+        }
+    }
     chosen
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(i, k)| k.then_some(i))
+        .collect()
 }
 
 #[cfg(test)]
@@ -150,8 +178,30 @@ mod tests {
                     cost: *c,
                 })
                 .collect();
-            assert_eq!(greedy(universe, &sets), plain(universe, &sets));
+            let plain = drop_redundant(universe, &sets, plain(universe, &sets));
+            assert_eq!(greedy(universe, &sets), plain);
         }
+    }
+
+    #[test]
+    fn a_set_made_redundant_by_later_choices_is_dropped() {
+        let sets = [
+            CandidateSet {
+                elements: &[0, 1, 2, 3],
+                cost: 0.0,
+            },
+            CandidateSet {
+                elements: &[0, 1, 4],
+                cost: 0.0,
+            },
+            CandidateSet {
+                elements: &[2, 3, 5],
+                cost: 0.0,
+            },
+        ];
+        // Greedy takes the first (4 new), then the other two (1 new each); the first is then
+        // covered twice over.
+        assert_eq!(greedy(6, &sets), vec![1, 2]);
     }
 
     #[test]

@@ -7,6 +7,7 @@
 //! Exit codes: 0 success, 1 a plan failed verification, 2 bad input (file, field and problem
 //! named on stderr; nothing written).
 
+pub mod bench;
 pub mod commands;
 pub mod fleet;
 pub mod mcap;

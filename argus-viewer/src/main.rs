@@ -229,6 +229,24 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Reproduce the paper's simulation study (§7.2): random scenarios sweeping the target
+    /// count, r_max and the angle of view, planned by every method and verified; writes
+    /// bench.csv and one SVG plot per sweep, prints mean drones and seconds as tables.
+    #[command(
+        after_help = "Example:\n  argus bench --out docs/results   (about 15 minutes on 2 cores)"
+    )]
+    Bench {
+        /// Directory for bench.csv, targets.svg, r_max.svg and aov.svg.
+        #[arg(long, default_value = "bench", value_name = "DIR")]
+        out: PathBuf,
+        /// Random scenarios per point (the paper: 10).
+        #[arg(long, default_value_t = 10, value_name = "N")]
+        seeds: u64,
+        /// Two values per sweep and four methods (approx, exact, bcpf-0.1, grid-10): a smoke
+        /// run.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Print the JSON Schema of scenario files.
     Schema,
 }
@@ -500,6 +518,9 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             distance,
             json,
         }),
+        Command::Bench { out, seeds, quick } => {
+            argus_viewer::bench::bench(&argus_viewer::bench::BenchOptions { seeds, out, quick })
+        }
         Command::Schema => Ok(commands::schema()),
     }
 }

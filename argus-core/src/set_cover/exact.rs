@@ -40,14 +40,15 @@ pub struct ExactError(String);
 ///
 /// ```
 /// use argus_core::set_cover::{exact, greedy, CandidateSet};
-/// // Greedy takes the biggest set first and then needs two more; two sets suffice.
+/// // Greedy takes the 8-element set first and then needs two more; two sets suffice.
 /// let sets = [
-///     CandidateSet { elements: &[0, 1, 2], cost: 0.0 },
-///     CandidateSet { elements: &[3, 4, 5], cost: 0.0 },
-///     CandidateSet { elements: &[0, 1, 3, 4], cost: 0.0 },
+///     CandidateSet { elements: &[0, 1, 2, 3, 4, 5], cost: 0.0 },
+///     CandidateSet { elements: &[6, 7, 8, 9, 10, 11], cost: 0.0 },
+///     CandidateSet { elements: &[0, 1, 2, 3, 6, 7, 8, 9], cost: 0.0 },
+///     CandidateSet { elements: &[4, 5, 10], cost: 0.0 },
 /// ];
-/// assert_eq!(greedy(6, &sets).len(), 3);
-/// let best = exact(6, &sets, None).unwrap();
+/// assert_eq!(greedy(12, &sets).len(), 3);
+/// let best = exact(12, &sets, None).unwrap();
 /// assert_eq!(best.chosen.len(), 2);
 /// assert!(best.optimal && best.lower_bound == 2);
 /// ```
