@@ -247,27 +247,38 @@ fn to_csv(rows: &[Row]) -> String {
     s
 }
 
-/// Mean drones and mean seconds per (parameter, method, value), values ascending.
-type Means = BTreeMap<(&'static str, &'static str), Vec<(f64, f64, f64)>>;
+/// Mean drones and seconds at one value of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Mean {
+    value: f64,
+    drones: f64,
+    seconds: f64,
+}
+
+/// Means per (parameter, method), values ascending.
+type Means = BTreeMap<(&'static str, &'static str), Vec<Mean>>;
 
 fn means(rows: &[Row]) -> Means {
-    let mut acc: BTreeMap<(&str, &str, u64), (f64, f64, f64, f64)> = BTreeMap::new();
+    let mut sums: BTreeMap<(&'static str, &'static str, u64), (Mean, f64)> = BTreeMap::new();
     for r in rows {
-        let e = acc
+        let (m, n) = sums
             .entry((r.point.parameter, r.method, r.point.value.to_bits()))
-            .or_insert((r.point.value, 0.0, 0.0, 0.0));
-        e.1 += r.drones as f64;
-        e.2 += r.seconds;
-        e.3 += 1.0;
+            .or_default();
+        m.value = r.point.value;
+        m.drones += r.drones as f64;
+        m.seconds += r.seconds;
+        *n += 1.0;
     }
     let mut out: Means = BTreeMap::new();
-    for ((parameter, method, _), (value, drones, seconds, n)) in acc {
-        out.entry((parameter, method))
-            .or_default()
-            .push((value, drones / n, seconds / n));
+    for ((parameter, method, _), (m, n)) in sums {
+        out.entry((parameter, method)).or_default().push(Mean {
+            value: m.value,
+            drones: m.drones / n,
+            seconds: m.seconds / n,
+        });
     }
     for v in out.values_mut() {
-        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v.sort_by(|a, b| a.value.total_cmp(&b.value));
     }
     out
 }
@@ -286,7 +297,7 @@ fn summary(means: &Means, specs: &[Spec]) -> String {
         let values: Vec<f64> = means
             .iter()
             .filter(|((p, _), _)| *p == parameter)
-            .flat_map(|(_, v)| v.iter().map(|x| x.0))
+            .flat_map(|(_, v)| v.iter().map(|x| x.value))
             .fold(Vec::new(), |mut acc, v| {
                 if !acc.contains(&v) {
                     acc.push(v);
@@ -300,10 +311,10 @@ fn summary(means: &Means, specs: &[Spec]) -> String {
             for spec in specs {
                 let cell = means
                     .get(&(parameter, spec.name))
-                    .and_then(|m| m.iter().find(|x| x.0 == v));
+                    .and_then(|m| m.iter().find(|x| x.value == v));
                 match cell {
-                    Some(&(_, d, t)) => {
-                        let _ = write!(line, " {d:.1} ({t:.3}) |");
+                    Some(m) => {
+                        let _ = write!(line, " {:.1} ({:.3}) |", m.drones, m.seconds);
                     }
                     None => line.push_str(" – |"),
                 }
@@ -322,7 +333,7 @@ fn plot(
     means: &Means,
     specs: &[Spec],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let series: Vec<(usize, &Spec, &Vec<(f64, f64, f64)>)> = specs
+    let series: Vec<(usize, &Spec, &Vec<Mean>)> = specs
         .iter()
         .enumerate()
         .filter_map(|(i, s)| means.get(&(parameter, s.name)).map(|m| (i, s, m)))
@@ -335,7 +346,12 @@ fn plot(
         f64::INFINITY,
         0.0f64,
     );
-    for &(x, d, t) in all {
+    for &Mean {
+        value: x,
+        drones: d,
+        seconds: t,
+    } in all
+    {
         x0 = x0.min(x);
         x1 = x1.max(x);
         d1 = d1.max(d);
@@ -382,7 +398,7 @@ fn plot(
         let colour = Palette99::pick(i).to_rgba();
         drones
             .draw_series(LineSeries::new(
-                m.iter().map(|p| (p.0, p.1)),
+                m.iter().map(|p| (p.value, p.drones)),
                 colour.stroke_width(2),
             ))?
             .label(spec.name)
@@ -391,15 +407,15 @@ fn plot(
             });
         drones.draw_series(
             m.iter()
-                .map(|p| Circle::new((p.0, p.1), 3, colour.filled())),
+                .map(|p| Circle::new((p.value, p.drones), 3, colour.filled())),
         )?;
         time.draw_series(LineSeries::new(
-            m.iter().map(|p| (p.0, p.2.max(1e-6))),
+            m.iter().map(|p| (p.value, p.seconds.max(1e-6))),
             colour.stroke_width(2),
         ))?;
         time.draw_series(
             m.iter()
-                .map(|p| Circle::new((p.0, p.2.max(1e-6)), 3, colour.filled())),
+                .map(|p| Circle::new((p.value, p.seconds.max(1e-6)), 3, colour.filled())),
         )?;
     }
     drones
