@@ -379,6 +379,7 @@ fn plot(
     drones
         .configure_mesh()
         .x_desc(label)
+        .x_label_formatter(&|x| format!("{x:.0}"))
         .y_desc("drones")
         .draw()?;
     let mut time = ChartBuilder::on(&right)
@@ -392,6 +393,7 @@ fn plot(
         )?;
     time.configure_mesh()
         .x_desc(label)
+        .x_label_formatter(&|x| format!("{x:.0}"))
         .y_desc("seconds (log)")
         .draw()?;
     for (i, spec, m) in series {
