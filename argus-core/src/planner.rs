@@ -390,9 +390,18 @@ pub fn explain_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t:
     if let Err(empty) = field.axis_interval() {
         return empty.reason().to_string();
     }
+    let mut tried: Vec<_> = candidates
+        .iter()
+        .filter(|c| c.source == Some(t))
+        .map(|c| c.position)
+        .collect();
+    if tried.is_empty() {
+        // A generator that does not sample per target (grid), or found no critical point
+        // (approx, a field fully occluded): sample the BCPF to say why.
+        tried = BcpfSampling::default().sample(&scenario.targets[t], &scenario.camera);
+    }
     let mut keys = Vec::new();
-    for c in candidates.iter().filter(|c| c.source == Some(t)) {
-        let p = c.position;
+    for p in tried {
         let failure = match coverage.inside_obstacle(p) {
             Some(obstacle) => Failure::InsideObstacle { obstacle },
             None => match coverage.placement(&coverage.view(p), t) {

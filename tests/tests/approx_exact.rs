@@ -107,3 +107,39 @@ fn grid_plans_of_random_scenarios_pass_verify() {
         assert!(verify(&s, &p).passed(), "grid, case {case}");
     }
 }
+
+/// A target walled in on every side is reported uncoverable by every method, with the wall
+/// named, even by the grid (whose candidates belong to no target).
+#[test]
+fn a_walled_in_target_is_explained_by_every_method() {
+    use argus_core::{Camera, Obstacle, Target};
+    use glam::DVec2;
+    let s = Scenario {
+        name: "walled".into(),
+        camera: Camera::new_deg(90.0, 10.0),
+        targets: vec![
+            Target::facing_left("inside", DVec2::new(0.0, 0.5), DVec2::new(1.0, 0.5)),
+            Target::facing_left("outside", DVec2::new(5.0, 0.0), DVec2::new(6.0, 0.0)),
+        ],
+        obstacles: vec![Obstacle {
+            id: "box".into(),
+            points: vec![
+                DVec2::new(-1.0, -1.0),
+                DVec2::new(2.0, -1.0),
+                DVec2::new(2.0, 2.0),
+                DVec2::new(-1.0, 2.0),
+            ],
+            closed: true,
+            height: None,
+        }],
+        fleet: None,
+        altitudes: Default::default(),
+    };
+    for method in [Method::Bcpf, Method::Grid, Method::Approx, Method::Exact] {
+        let p = planned(&s, method);
+        assert_eq!(p.cameras.len(), 1, "{method}");
+        assert_eq!(p.uncoverable.len(), 1, "{method}");
+        let reason = &p.uncoverable[0].reason;
+        assert!(reason.contains("box"), "{method}: {reason}");
+    }
+}

@@ -2,7 +2,7 @@
 //! the files it writes.
 
 mod common;
-use common::{argus, dataset, parts};
+use common::{argus, dataset, parts, verify};
 use std::path::Path;
 
 fn plan(scenario: &Path, method: &str, out: &Path, extra: &[&str]) -> (i32, String) {
@@ -17,15 +17,6 @@ fn plan(scenario: &Path, method: &str, out: &Path, extra: &[&str]) -> (i32, Stri
     args.extend(extra.iter().map(|s| s.to_string()));
     let (code, _, err) = parts(&argus(&args));
     (code, err)
-}
-
-fn verify(scenario: &Path, plan: &Path) -> (i32, String) {
-    let (code, out, err) = parts(&argus([
-        "verify".as_ref(),
-        scenario.as_os_str(),
-        plan.as_os_str(),
-    ]));
-    (code, out + &err)
 }
 
 fn json(path: &Path) -> serde_json::Value {

@@ -2,7 +2,7 @@
 //! courtyard, and `argus verify` on every plan.
 
 mod common;
-use common::{argus, dataset, parts};
+use common::{argus, dataset, parts, verify};
 use serde_json::Value;
 use std::path::Path;
 
@@ -21,15 +21,6 @@ fn plan_file(scenario: &Path, dir: &Path) -> (std::path::PathBuf, Value) {
     assert_eq!(code, 0, "argus plan {}: {err}", scenario.display());
     let plan: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     (out, plan)
-}
-
-fn verify(scenario: &Path, plan: &Path) -> (i32, String) {
-    let (code, out, err) = parts(&argus([
-        "verify".as_ref(),
-        scenario.as_os_str(),
-        plan.as_os_str(),
-    ]));
-    (code, out + &err)
 }
 
 #[test]

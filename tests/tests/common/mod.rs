@@ -37,3 +37,13 @@ pub fn parts(o: &Output) -> (i32, String, String) {
         String::from_utf8_lossy(&o.stderr).into_owned(),
     )
 }
+
+/// `argus verify SCENARIO PLAN`: the exit code, and stdout and stderr together.
+pub fn verify(scenario: &Path, plan: &Path) -> (i32, String) {
+    let (code, out, err) = parts(&argus([
+        "verify".as_ref(),
+        scenario.as_os_str(),
+        plan.as_os_str(),
+    ]));
+    (code, out + &err)
+}
