@@ -11,7 +11,7 @@
 
 mod exact;
 
-pub use exact::{exact, ExactCover, ExactError};
+pub use exact::{exact, ExactCover, ExactError, SOLVER};
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;

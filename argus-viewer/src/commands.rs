@@ -6,6 +6,7 @@ use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic, SetSystem};
 use argus_core::generate::{generate as generate_scenario, GenerateOptions};
 use argus_core::model::{Altitudes, Fleet};
+use argus_core::set_cover::SOLVER;
 use argus_core::{
     plan_traced, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
 };
@@ -115,8 +116,10 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     }
     let json = to_json(&plan);
     let bound = match (plan.stats.lower_bound, plan.stats.optimal) {
-        (Some(lb), Some(true)) => format!("; proven optimal (LP bound {lb})"),
-        (Some(lb), _) => format!("; not proven optimal in the time limit (LP bound {lb})"),
+        (Some(lb), Some(true)) => format!("; proven optimal (LP bound {lb}, {SOLVER})"),
+        (Some(lb), _) => {
+            format!("; not proven optimal in the time limit (LP bound {lb}, {SOLVER})")
+        }
         _ => String::new(),
     };
     let mut out = Output {

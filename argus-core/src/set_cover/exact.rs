@@ -12,9 +12,21 @@
 //! speed (and says so: `optimal: false`).
 
 use super::{greedy, CandidateSet};
+#[cfg(feature = "highs")]
+use good_lp::highs as solver;
+#[cfg(not(feature = "highs"))]
+use good_lp::microlp as solver;
 use good_lp::{
-    constraint, microlp, variable, variables, Expression, ResolutionError, Solution,
-    SolutionStatus, SolverModel, Variable, WithInitialSolution, WithTimeLimit,
+    constraint, variable, variables, Expression, ResolutionError, Solution, SolutionStatus,
+    SolverModel, Variable, WithInitialSolution, WithTimeLimit,
+};
+
+/// The integer programming solver compiled in: `"microlp"`, or `"HiGHS"` with the cargo
+/// feature `highs`.
+pub const SOLVER: &str = if cfg!(feature = "highs") {
+    "HiGHS"
+} else {
+    "microlp"
 };
 
 /// The result of [`exact`].
@@ -120,7 +132,7 @@ fn solve(
         })
         .collect();
     let objective: Expression = x.iter().sum();
-    let mut model = vars.minimise(objective).using(microlp);
+    let mut model = vars.minimise(objective).using(solver);
     for row in rows {
         let lhs: Expression = row.iter().map(|&k| x[k]).sum();
         model = model.with(constraint!(lhs >= 1));
