@@ -144,3 +144,22 @@ fn dumped_set_system_is_what_the_cameras_were_chosen_from() {
         }
     }
 }
+
+/// `--time-limit 0`: the search is cut short, the plan is still a verified cover, and it says
+/// it is not proven optimal (paper-small: greedy 13, optimum and LP bound 12).
+#[test]
+fn exact_with_no_time_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("paper-small.json");
+    let out = dir.path().join("exact.plan.json");
+    let (code, err) = plan(&s, "exact", &out, &["--time-limit", "0"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("not proven optimal"), "{err}");
+    let p = json(&out);
+    assert_eq!(p["stats"]["optimal"], false);
+    assert_eq!(p["stats"]["lower_bound"], 12);
+    assert_eq!(verify(&s, &out).0, 0);
+    let (code, err) = plan(&s, "exact", &out, &["--time-limit=-1"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("time_limit"), "{err}");
+}

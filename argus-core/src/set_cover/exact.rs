@@ -100,7 +100,15 @@ pub fn exact(
     if incumbent.len() <= lower_bound {
         return Ok(finish(incumbent, lower_bound, true));
     }
-    let (values, optimal) = solve(kept.len(), &rows, true, Some(&incumbent), time_limit)?;
+    let (values, optimal) = match solve(kept.len(), &rows, true, Some(&incumbent), time_limit) {
+        Ok(solved) => solved,
+        // Out of time before the solver had a cover of its own: the greedy one stands.
+        Err(_) if time_limit.is_some() => {
+            let optimal = incumbent.len() <= lower_bound;
+            return Ok(finish(incumbent, lower_bound, optimal));
+        }
+        Err(e) => return Err(e),
+    };
     let chosen: Vec<usize> = (0..kept.len()).filter(|&k| values[k] > 0.5).collect();
     // A solver stopped early may return a worse cover than the greedy one it started from.
     let chosen = if chosen.len() <= incumbent.len() {
@@ -213,6 +221,33 @@ mod tests {
             .map(|pick| pick.count_ones() as usize)
             .min()
             .unwrap()
+    }
+
+    /// With no time at all, the greedy cover comes back, not an error, and is not called
+    /// optimal unless the bound proves it.
+    #[test]
+    fn a_zero_time_limit_returns_the_greedy_cover() {
+        let sets = [
+            CandidateSet {
+                elements: &[0, 1, 2, 3, 4, 5],
+                cost: 0.0,
+            },
+            CandidateSet {
+                elements: &[6, 7, 8, 9, 10, 11],
+                cost: 0.0,
+            },
+            CandidateSet {
+                elements: &[0, 1, 2, 3, 6, 7, 8, 9],
+                cost: 0.0,
+            },
+            CandidateSet {
+                elements: &[4, 5, 10],
+                cost: 0.0,
+            },
+        ];
+        let best = exact(12, &sets, Some(0.0)).unwrap();
+        assert!(best.chosen.len() == 3 || best.chosen.len() == 2);
+        assert_eq!(best.optimal, best.chosen.len() == best.lower_bound);
     }
 
     #[test]
