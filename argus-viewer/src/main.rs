@@ -58,7 +58,7 @@ enum Command {
         /// deviation from the targets' bearings) or finf (least largest deviation).
         #[arg(long, default_value = "f1", value_parser = parse_heading)]
         heading: HeadingRule,
-        /// BCPF sampling: angular step on the range arcs, radians.
+        /// BCPF sampling (and the point model's range circles): angular step, radians.
         #[arg(long, default_value_t = 0.1, value_name = "RAD")]
         eps_a: f64,
         /// BCPF sampling: radial step between inward layers, metres [default: r_max, the
@@ -233,7 +233,7 @@ enum Command {
     /// count, r_max and the angle of view, planned by every method and verified; writes
     /// bench.csv and one SVG plot per sweep, prints mean drones and seconds as tables.
     #[command(
-        after_help = "Example:\n  argus bench --out docs/results   (about 15 minutes on 2 cores)"
+        after_help = "Example:\n  argus bench --out docs/results   (1 280 plans, about 40 s on 2 cores in a release build)"
     )]
     Bench {
         /// Directory for bench.csv, targets.svg, r_max.svg and aov.svg.
