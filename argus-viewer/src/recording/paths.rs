@@ -10,6 +10,7 @@
 //! world/depot                   the fleet's depot
 //! planner/bcpf/<target>         BCPF outline of each target
 //! planner/aov/<target>          AOV circle of each target (--debug-geometry)
+//! planner/cpf/<target>          exact CPF boundary (approx, exact; others with --debug-geometry)
 //! planner/candidates            candidate locations, labelled with the targets they cover
 //! planner/greedy/pick           the configuration chosen at each greedy_step
 //! planner/greedy/newly_covered  the targets it newly covers
@@ -85,6 +86,11 @@ pub fn route(drone: &str) -> String {
 /// `planner/bcpf/<target>`.
 pub fn bcpf(id: &str) -> String {
     format!("planner/bcpf/{id}")
+}
+
+/// `planner/cpf/<target>`.
+pub fn cpf(id: &str) -> String {
+    format!("planner/cpf/{id}")
 }
 
 /// `planner/aov/<target>`.

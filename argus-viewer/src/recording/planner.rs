@@ -1,10 +1,12 @@
-//! Planner internals under `planner/`: BCPF outlines, AOV circles, candidates, the greedy
-//! selection on the `greedy_step` timeline.
+//! Planner internals under `planner/`: BCPF outlines, exact CPF boundaries, AOV circles,
+//! candidates, the greedy selection on the `greedy_step` timeline.
 
 use super::scene::p3;
 use super::{log_err, paths, style, Recording};
 use crate::CliError;
 use argus_core::bcpf::Bcpf;
+use argus_core::cpf::Cpf;
+use argus_core::Coverage;
 use argus_core::{Plan, Scenario, Trace};
 use glam::DVec2;
 
@@ -45,6 +47,29 @@ impl Recording {
                     &rerun::LineStrips3D::new([circle]).with_colors([style::AOV]),
                 )
                 .map_err(log_err)?;
+            }
+        }
+        // The exact fields (occlusion areas cut out) are what approx and exact draw their
+        // candidates from; for the samplers they are extra work, drawn on request.
+        if matches!(plan.method.as_str(), "approx" | "exact") || self.options().debug_geometry {
+            let coverage = Coverage::new(s);
+            for (t, target) in s.targets.iter().enumerate() {
+                let cpf = Cpf::new(&coverage, t);
+                let step = (1.0 / OUTLINE_SAMPLES_PER_M).max(s.camera.r_max / 400.0);
+                let strips: Vec<Vec<[f32; 3]>> = cpf
+                    .boundary()
+                    .iter()
+                    .map(|c| c.sample(step).map(p3).collect())
+                    .collect();
+                if !strips.is_empty() {
+                    rec.log_static(
+                        paths::cpf(&target.id).as_str(),
+                        &rerun::LineStrips3D::new(strips)
+                            .with_colors([style::CPF])
+                            .with_radii([rerun::Radius::new_ui_points(1.5)]),
+                    )
+                    .map_err(log_err)?;
+                }
             }
         }
         let labels: Vec<String> = trace

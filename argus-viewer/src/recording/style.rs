@@ -22,6 +22,8 @@ pub const CAMERA: [u8; 4] = [70, 140, 255, 255];
 pub const FOV: [u8; 4] = [70, 140, 255, 110];
 /// BCPF outlines.
 pub const BCPF: [u8; 4] = [180, 120, 255, 150];
+/// Exact CPF boundaries.
+pub const CPF: [u8; 4] = [90, 200, 255, 200];
 /// AOV circles.
 pub const AOV: [u8; 4] = [255, 120, 200, 120];
 /// Candidate locations.
