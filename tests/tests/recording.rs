@@ -96,6 +96,12 @@ fn plan_recording_has_every_target_camera_and_route() {
             entities.contains_key(&format!("/planner/bcpf/{t}")),
             "bcpf of {t}"
         );
+        // --debug-geometry draws the exact CPFs for any method.
+        let cpf = entities.get(&format!("/planner/cpf/{t}"));
+        assert!(
+            cpf.is_some_and(|c| has_component(c, "LineStrips3D:strips")),
+            "cpf of {t}"
+        );
         assert!(
             entities.contains_key(&format!("/planner/aov/{t}")),
             "aov of {t}"
