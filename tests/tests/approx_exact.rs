@@ -8,7 +8,7 @@ use argus_core::{plan, verify, Method, PlanOptions, Scenario};
 use rand::{Rng, SeedableRng};
 
 /// A random scenario of the paper's study (100 × 100 m, 1 m targets), `n` targets, walls in
-/// every other case.
+/// every other case, and in two cases of three a positive r_min or a φ below 90°.
 fn random(rng: &mut impl Rng, case: u64, n: usize) -> Scenario {
     let f = generate(&GenerateOptions {
         targets: n,
@@ -23,7 +23,15 @@ fn random(rng: &mut impl Rng, case: u64, n: usize) -> Scenario {
         ..Default::default()
     })
     .unwrap();
-    validate_scenario(&f, "random").unwrap()
+    let mut s = validate_scenario(&f, "random").unwrap();
+    // The generator's camera has r_min 0 and φ 90°: vary both, so the r_min capsule and the
+    // narrower facing wedge bound the fields too.
+    match case % 3 {
+        1 => s.camera.r_min = rng.random_range(0.5..3.0),
+        2 => s.camera.max_view_angle = (rng.random_range(40..=85) as f64).to_radians(),
+        _ => {}
+    }
+    s
 }
 
 fn planned(s: &Scenario, method: Method) -> argus_core::Plan {
