@@ -145,7 +145,7 @@ pub struct Candidate3 {
 /// assert!(argus_3d::verify(&s, &p).passed());
 /// ```
 pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
-    plan_with_set_system(scenario, options).map(|(plan, _)| plan)
+    plan_impl(scenario, options, false).map(|(plan, _)| plan)
 }
 
 /// [`plan`], also returning the configurations the cameras were selected from (after merging
@@ -154,6 +154,14 @@ pub fn plan_with_set_system(
     scenario: &Scenario,
     options: &Options,
 ) -> Result<(Plan, SetSystem), PlanError> {
+    plan_impl(scenario, options, true).map(|(plan, sets)| (plan, sets.unwrap_or_default()))
+}
+
+fn plan_impl(
+    scenario: &Scenario,
+    options: &Options,
+    with_sets: bool,
+) -> Result<(Plan, Option<SetSystem>), PlanError> {
     if !(options.eps_a > 0.0 && options.eps_a.is_finite()) {
         return Err(PlanError::InvalidOption {
             option: "eps-a",
@@ -187,15 +195,18 @@ pub fn plan_with_set_system(
         .collect();
     let n = scenario.targets.len();
     let chosen = greedy(n, &sets);
-    let mut set_system = SetSystem::new(scenario);
-    for c in &kept {
-        set_system.push(
-            c.position.to_array().into(),
-            c.pan_deg,
-            Some(c.tilt_deg),
-            &c.covers,
-        );
-    }
+    let set_system = with_sets.then(|| {
+        let mut sets = SetSystem::new(scenario);
+        for c in &kept {
+            sets.push(
+                c.position.to_array().into(),
+                c.pan_deg,
+                Some(c.tilt_deg),
+                &c.covers,
+            );
+        }
+        sets
+    });
     let mut coverable = vec![false; n];
     for c in &kept {
         for &t in &c.covers {

@@ -8,7 +8,8 @@ use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{sweep_with, Configuration, HeadingRule};
 use rayon::prelude::*;
-use std::collections::{BTreeMap, HashMap};
+use rustc_hash::FxHashMap;
+use std::collections::BTreeMap;
 use std::fmt;
 use std::str::FromStr;
 use std::time::Instant;
@@ -275,7 +276,8 @@ pub fn select(
     let configurations: Vec<Configuration> = per_candidate.into_iter().flatten().collect();
 
     // Identical cover sets: keep the one with the least deviation (earliest on ties).
-    let mut best: HashMap<&[u32], usize> = HashMap::new();
+    // Fx hashing: the keys are short index lists; order does not matter (sorted below).
+    let mut best: FxHashMap<&[u32], usize> = FxHashMap::default();
     for (i, c) in configurations.iter().enumerate() {
         best.entry(&c.covers)
             .and_modify(|j| {
@@ -369,9 +371,15 @@ pub fn select(
         },
         routes: Vec::new(),
     };
-    let set_system = distinct
-        .iter()
-        .map(|&i| configurations[i].clone())
+    // `distinct` is ascending: keep those configurations, in sweep order, without copying.
+    let mut keep = vec![false; configurations.len()];
+    for &i in &distinct {
+        keep[i] = true;
+    }
+    let set_system = configurations
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(c, k)| k.then_some(c))
         .collect();
     let trace = Trace {
         candidates,

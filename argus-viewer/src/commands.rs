@@ -94,7 +94,9 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         scenario.altitudes.preferred = Some(h);
     }
     let started = Instant::now();
-    let (mut plan, trace, set_system) = run_planner(&scenario, args.planner, &args.options)?;
+    let want_sets = args.dump_set_system.is_some();
+    let (mut plan, trace, set_system) =
+        run_planner(&scenario, args.planner, &args.options, want_sets)?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let fleet = match (&scenario.fleet, args.drones) {
         (Some(f), k) => Some(Fleet {
@@ -135,8 +137,8 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         ),
         ..Output::default()
     };
-    if let Some(path) = &args.dump_set_system {
-        write_file(path, &to_json(&set_system))?;
+    if let (Some(path), Some(set_system)) = (&args.dump_set_system, &set_system) {
+        write_file(path, &to_json(set_system))?;
         out.stderr.push_str(&format!(
             "set system: {} configurations over {} targets written to {}\n",
             set_system.configurations.len(),
@@ -173,7 +175,8 @@ fn run_planner(
     scenario: &Scenario,
     planner: Planner,
     options: &PlanOptions,
-) -> Result<(Plan, Option<argus_core::Trace>, SetSystem), CliError> {
+    want_sets: bool,
+) -> Result<(Plan, Option<argus_core::Trace>, Option<SetSystem>), CliError> {
     if planner.slices(scenario) {
         let options = argus_3d::Options {
             eps_a: options.eps_a,
@@ -181,9 +184,14 @@ fn run_planner(
             timings: options.timings,
             ..Default::default()
         };
-        let (plan, set_system) =
-            argus_3d::plan_with_set_system(scenario, &options).map_err(CliError::input)?;
-        Ok((plan, None, set_system))
+        if want_sets {
+            let (plan, sets) =
+                argus_3d::plan_with_set_system(scenario, &options).map_err(CliError::input)?;
+            Ok((plan, None, Some(sets)))
+        } else {
+            let plan = argus_3d::plan(scenario, &options).map_err(CliError::input)?;
+            Ok((plan, None, None))
+        }
     } else {
         let options = PlanOptions {
             method: match planner {
@@ -193,8 +201,8 @@ fn run_planner(
             ..options.clone()
         };
         let (plan, trace) = plan_traced(scenario, &options).map_err(CliError::input)?;
-        let set_system = SetSystem::planar(scenario, &trace.set_system);
-        Ok((plan, Some(trace), set_system))
+        let sets = want_sets.then(|| SetSystem::planar(scenario, &trace.set_system));
+        Ok((plan, Some(trace), sets))
     }
 }
 
@@ -357,7 +365,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     }
     let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
     let started = Instant::now();
-    let (mut plan, ..) = run_planner(&scenario, Planner::Auto, &PlanOptions::default())?;
+    let (mut plan, ..) = run_planner(&scenario, Planner::Auto, &PlanOptions::default(), false)?;
     let mut fleet = match &scenario.fleet {
         Some(f) => f.clone(),
         None => Fleet {
