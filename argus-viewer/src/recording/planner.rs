@@ -6,12 +6,15 @@ use super::{log_err, paths, style, Recording};
 use crate::CliError;
 use argus_core::bcpf::Bcpf;
 use argus_core::cpf::Cpf;
+use argus_core::geometry::Curve;
 use argus_core::Coverage;
 use argus_core::{Plan, Scenario, Trace};
 use glam::DVec2;
 
-/// Points per metre of outline drawn.
+/// Points per metre at which a BCPF curve is tested for membership of the field.
 const OUTLINE_SAMPLES_PER_M: f64 = 8.0;
+/// Angle between the drawn points of an arc, radians (2°: smooth at any zoom that shows it).
+const ARC_STEP_RAD: f64 = 0.035;
 
 impl Recording {
     /// Log BCPF outlines, candidates with the number of targets each covers, and the greedy
@@ -55,12 +58,7 @@ impl Recording {
             let coverage = Coverage::new(s);
             for (t, target) in s.targets.iter().enumerate() {
                 let cpf = Cpf::new(&coverage, t);
-                let step = (1.0 / OUTLINE_SAMPLES_PER_M).max(s.camera.r_max / 400.0);
-                let strips: Vec<Vec<[f32; 3]>> = cpf
-                    .boundary()
-                    .iter()
-                    .map(|c| c.sample(step).map(p3).collect())
-                    .collect();
+                let strips: Vec<Vec<[f32; 3]>> = cpf.boundary().iter().map(polyline).collect();
                 if !strips.is_empty() {
                     rec.log_static(
                         paths::cpf(&target.id).as_str(),
@@ -131,22 +129,57 @@ impl Recording {
 /// The outline of a BCPF as polylines: its boundary curves, sampled, cut where they leave the
 /// field.
 fn outline(field: &Bcpf, r_max: f64) -> Vec<Vec<[f32; 3]>> {
-    let step = (1.0 / OUTLINE_SAMPLES_PER_M).max(r_max / 400.0);
     let mut strips = Vec::new();
     for curve in field.boundary_curves() {
         let mut current: Vec<[f32; 3]> = Vec::new();
-        for p in curve.sample(step) {
+        for p in curve.sample(test_step(r_max)) {
             if field.contains(p) {
                 current.push(p3(p));
             } else if current.len() > 1 {
-                strips.push(std::mem::take(&mut current));
+                strips.push(thin(&curve, std::mem::take(&mut current), r_max));
             } else {
                 current.clear();
             }
         }
         if current.len() > 1 {
-            strips.push(current);
+            strips.push(thin(&curve, current, r_max));
         }
     }
     strips
+}
+
+/// A curve drawn as a polyline: straight segments by their end points, arcs every
+/// [`ARC_STEP_RAD`].
+fn polyline(curve: &Curve) -> Vec<[f32; 3]> {
+    match *curve {
+        Curve::Line { a, b } => vec![p3(a), p3(b)],
+        Curve::Arc { sweep, .. } => {
+            let k = (sweep.abs() / ARC_STEP_RAD).ceil().max(1.0) as usize;
+            (0..=k).map(|i| p3(curve.at(i as f64 / k as f64))).collect()
+        }
+    }
+}
+
+/// Spacing at which membership is tested along a BCPF curve, metres.
+fn test_step(r_max: f64) -> f64 {
+    (1.0 / OUTLINE_SAMPLES_PER_M).max(r_max / 400.0)
+}
+
+/// Keep only the points a run along `curve` needs to be drawn: the two ends of a straight run,
+/// one point per [`ARC_STEP_RAD`] of an arc (the tested points are much denser).
+fn thin(curve: &Curve, run: Vec<[f32; 3]>, r_max: f64) -> Vec<[f32; 3]> {
+    match *curve {
+        Curve::Line { .. } => vec![run[0], run[run.len() - 1]],
+        Curve::Arc { radius, .. } => {
+            let keep = ((radius * ARC_STEP_RAD) / test_step(r_max))
+                .floor()
+                .max(1.0) as usize;
+            let last = run.len() - 1;
+            run.iter()
+                .enumerate()
+                .filter(|(i, _)| i % keep == 0 || *i == last)
+                .map(|(_, p)| *p)
+                .collect()
+        }
+    }
 }
