@@ -224,7 +224,7 @@ pub fn bench(options: &BenchOptions) -> Result<Output, CliError> {
     }
     let failed = rows.iter().filter(|r| !r.verified).count();
     Ok(Output {
-        stdout: summary(&means, &specs),
+        stdout: summary(&points, &means, &specs),
         stderr: format!(
             "{} plans, {} failed verification; wrote {}\n",
             rows.len(),
@@ -283,7 +283,7 @@ fn means(rows: &[Row]) -> Means {
     out
 }
 
-fn summary(means: &Means, specs: &[Spec]) -> String {
+fn summary(points: &[Point], means: &Means, specs: &[Spec]) -> String {
     let mut s = String::new();
     for parameter in ["targets", "r_max", "aov"] {
         let _ = writeln!(s, "\n{parameter}: mean drones (mean seconds)\n");
@@ -294,19 +294,11 @@ fn summary(means: &Means, specs: &[Spec]) -> String {
             rule.push_str("---|");
         }
         let _ = writeln!(s, "{header}\n{rule}");
-        let values: Vec<f64> = means
+        for v in points
             .iter()
-            .filter(|((p, _), _)| *p == parameter)
-            .flat_map(|(_, v)| v.iter().map(|x| x.value))
-            .fold(Vec::new(), |mut acc, v| {
-                if !acc.contains(&v) {
-                    acc.push(v);
-                }
-                acc
-            });
-        let mut values = values;
-        values.sort_by(f64::total_cmp);
-        for v in values {
+            .filter(|p| p.parameter == parameter)
+            .map(|p| p.value)
+        {
             let mut line = format!("| {v} |");
             for spec in specs {
                 let cell = means
