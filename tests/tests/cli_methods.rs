@@ -19,6 +19,18 @@ fn plan(scenario: &Path, method: &str, out: &Path, extra: &[&str]) -> (i32, Stri
     (code, err)
 }
 
+/// A JSON array of ids, sorted.
+fn sorted_ids(v: &serde_json::Value) -> Vec<&str> {
+    let mut ids: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap())
+        .collect();
+    ids.sort_unstable();
+    ids
+}
+
 fn json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -120,24 +132,11 @@ fn dumped_set_system_is_what_the_cameras_were_chosen_from() {
             "{name} {method}: a configuration's covers are false\n{report}"
         );
         for cam in json(&out)["cameras"].as_array().unwrap() {
-            let mut covers: Vec<&str> = cam["covers"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|c| c.as_str().unwrap())
-                .collect();
-            covers.sort_unstable();
+            let covers = sorted_ids(&cam["covers"]);
             assert!(
-                configurations.iter().any(|c| {
-                    let mut k: Vec<&str> = c["covers"]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .map(|c| c.as_str().unwrap())
-                        .collect();
-                    k.sort_unstable();
-                    k == covers
-                }),
+                configurations
+                    .iter()
+                    .any(|c| sorted_ids(&c["covers"]) == covers),
                 "{name} {method}: camera {} covers a set not in the system",
                 cam["id"]
             );
