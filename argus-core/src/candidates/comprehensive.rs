@@ -88,18 +88,16 @@ impl Comprehensive {
             .iter()
             .flat_map(|c| c.corners().iter().map(move |v| (*v, Some(c.target()))))
             .collect();
-        let pairs: Vec<(usize, usize)> = (0..n)
+        // Pairs whose fields can meet, with the box their intersection area lies in.
+        let pairs: Vec<(usize, usize, (DVec2, DVec2))> = (0..n)
             .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
-            .filter(|&(i, j)| overlap(cpfs[i].bbox(), cpfs[j].bbox()).is_some())
+            .filter_map(|(i, j)| Some((i, j, overlap(cpfs[i].bbox(), cpfs[j].bbox())?)))
             .collect();
         let per_pair: Vec<Vec<Vertex>> = pairs
             .par_iter()
-            .map(|&(i, j)| {
+            .map(|&(i, j, ia)| {
                 let mut found = Vec::new();
                 crossings(cpfs[i].boundary(), cpfs[j].boundary(), &mut found);
-                let Some(ia) = overlap(cpfs[i].bbox(), cpfs[j].bbox()) else {
-                    return found;
-                };
                 let arcs = aov_arcs(scenario, i, j);
                 for c in &cpfs {
                     if overlap(c.bbox(), Some(ia)).is_none() {
