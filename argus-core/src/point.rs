@@ -123,38 +123,28 @@ pub fn plan(scenario: &Scenario, eps_a: f64) -> Plan {
 
 /// Points on every range circle around the blips, and the crossings of every two circles.
 fn candidates(blips: &[DVec2], r_min: f64, r_max: f64, eps_a: f64) -> Vec<DVec2> {
-    let radii: Vec<f64> = [r_max, r_min].into_iter().filter(|&r| r > 0.0).collect();
+    let circle = |centre: DVec2, radius: f64| Curve::Arc {
+        centre,
+        radius,
+        start: 0.0,
+        sweep: TAU,
+    };
+    // Samples on the inside edge of the annulus, so rounding keeps each point in range.
+    let inset = 1e-6 * r_max;
+    let rings: Vec<(f64, f64)> = [(r_max, r_max - inset), (r_min, r_min + inset)]
+        .into_iter()
+        .filter(|&(r, _)| r > 0.0)
+        .collect();
+    let mut out = Vec::new();
+    for &m in blips {
+        for &(_, sampled) in &rings {
+            out.extend(circle(m, sampled).sample(eps_a * r_max).skip(1));
+        }
+    }
     let circles: Vec<Curve> = blips
         .iter()
-        .flat_map(|&m| {
-            radii.iter().map(move |&radius| Curve::Arc {
-                centre: m,
-                radius,
-                start: 0.0,
-                sweep: TAU,
-            })
-        })
+        .flat_map(|&m| rings.iter().map(move |&(r, _)| circle(m, r)))
         .collect();
-    // The inside edge of the annulus, so rounding keeps each point in range.
-    let inset = 1e-6 * r_max;
-    let mut out = Vec::new();
-    for c in &circles {
-        let Curve::Arc { centre, radius, .. } = *c else {
-            continue;
-        };
-        let shrunk = if radius == r_max {
-            radius - inset
-        } else {
-            radius + inset
-        };
-        let ring = Curve::Arc {
-            centre,
-            radius: shrunk,
-            start: 0.0,
-            sweep: TAU,
-        };
-        out.extend(ring.sample(eps_a * r_max).skip(1));
-    }
     for (i, c) in circles.iter().enumerate() {
         for d in &circles[i + 1..] {
             out.extend(c.crossings(d).into_iter().map(|x| x.point));
