@@ -62,6 +62,13 @@ struct Spec {
     small_only: bool,
 }
 
+impl Spec {
+    /// Whether this method is run at `point` (approx and exact only on small scenarios).
+    fn applies(&self, point: &Point) -> bool {
+        !self.small_only || point.targets <= SMALL
+    }
+}
+
 /// One measured plan: a line of `bench.csv`.
 #[derive(Debug, Clone, PartialEq)]
 struct Row {
@@ -150,12 +157,7 @@ pub fn bench(options: &BenchOptions) -> Result<Output, CliError> {
     let specs = specs(options.quick);
     let runs: u64 = points
         .iter()
-        .map(|p| {
-            specs
-                .iter()
-                .filter(|s| !s.small_only || p.targets <= SMALL)
-                .count() as u64
-        })
+        .map(|p| specs.iter().filter(|s| s.applies(p)).count() as u64)
         .sum::<u64>()
         * options.seeds;
     let bar = ProgressBar::new(runs).with_style(
@@ -177,10 +179,7 @@ pub fn bench(options: &BenchOptions) -> Result<Output, CliError> {
             .map_err(CliError::input)?;
             let scenario = validate_scenario(&file, "bench")
                 .map_err(|p| CliError::input(format!("generated scenario invalid: {p:?}")))?;
-            for spec in specs
-                .iter()
-                .filter(|s| !s.small_only || point.targets <= SMALL)
-            {
+            for spec in specs.iter().filter(|s| s.applies(point)) {
                 bar.set_message(format!(
                     "{} = {} {}",
                     point.parameter, point.value, spec.name
