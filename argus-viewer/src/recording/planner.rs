@@ -8,7 +8,7 @@ use argus_core::bcpf::Bcpf;
 use argus_core::cpf::Cpf;
 use argus_core::geometry::Curve;
 use argus_core::Coverage;
-use argus_core::{Plan, Scenario, Trace};
+use argus_core::{Method, Plan, Scenario, Trace};
 use glam::DVec2;
 
 /// Points per metre at which a BCPF curve is tested for membership of the field.
@@ -24,15 +24,7 @@ impl Recording {
         for t in &s.targets {
             let field = Bcpf::new(t, &s.camera);
             let strips = outline(&field, s.camera.r_max);
-            if !strips.is_empty() {
-                rec.log_static(
-                    paths::bcpf(&t.id).as_str(),
-                    &rerun::LineStrips3D::new(strips)
-                        .with_colors([style::BCPF])
-                        .with_radii([rerun::Radius::new_ui_points(1.0)]),
-                )
-                .map_err(log_err)?;
-            }
+            self.outlines(&paths::bcpf(&t.id), strips, style::BCPF, 1.0)?;
             if self.options().debug_geometry && s.camera.aov < std::f64::consts::PI {
                 // The circle through a' and b' on which the feature spans exactly θ.
                 let f = t.feature();
@@ -54,20 +46,13 @@ impl Recording {
         }
         // The exact fields (occlusion areas cut out) are what approx and exact draw their
         // candidates from; for the samplers they are extra work, drawn on request.
-        if matches!(plan.method.as_str(), "approx" | "exact") || self.options().debug_geometry {
+        let comprehensive = matches!(plan.method.parse(), Ok(Method::Approx | Method::Exact));
+        if comprehensive || self.options().debug_geometry {
             let coverage = Coverage::new(s);
             for (t, target) in s.targets.iter().enumerate() {
                 let cpf = Cpf::new(&coverage, t);
-                let strips: Vec<Vec<[f32; 3]>> = cpf.boundary().iter().map(polyline).collect();
-                if !strips.is_empty() {
-                    rec.log_static(
-                        paths::cpf(&target.id).as_str(),
-                        &rerun::LineStrips3D::new(strips)
-                            .with_colors([style::CPF])
-                            .with_radii([rerun::Radius::new_ui_points(1.5)]),
-                    )
-                    .map_err(log_err)?;
-                }
+                let strips = cpf.boundary().iter().map(polyline).collect();
+                self.outlines(&paths::cpf(&target.id), strips, style::CPF, 1.5)?;
             }
         }
         let labels: Vec<String> = trace
@@ -123,6 +108,29 @@ impl Recording {
         }
         rec.reset_time();
         Ok(())
+    }
+}
+
+impl Recording {
+    /// Log a field's outline (nothing when it is empty), static.
+    fn outlines(
+        &self,
+        path: &str,
+        strips: Vec<Vec<[f32; 3]>>,
+        colour: [u8; 4],
+        radius_ui: f32,
+    ) -> Result<(), CliError> {
+        if strips.is_empty() {
+            return Ok(());
+        }
+        self.stream()
+            .log_static(
+                path,
+                &rerun::LineStrips3D::new(strips)
+                    .with_colors([colour])
+                    .with_radii([rerun::Radius::new_ui_points(radius_ui)]),
+            )
+            .map_err(log_err)
     }
 }
 
