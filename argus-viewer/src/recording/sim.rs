@@ -43,12 +43,7 @@ impl Recording {
             let pose = rerun::Transform3D::update_fields()
                 .with_many_translation(samples.iter().map(|x| f32s(x.position)))
                 .with_many_quaternion(samples.iter().map(|x| quat(x.rotation)));
-            rec.send_columns(
-                path.as_str(),
-                [times()],
-                pose.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+            send(rec, path.as_str(), times(), pose.columns_of_unit_batches())?;
             rec.log_static(
                 format!("{path}/body"),
                 &rerun::Boxes3D::from_half_sizes([[0.25, 0.25, 0.05]])
@@ -79,12 +74,12 @@ impl Recording {
                     .zip(&yaws)
                     .map(|(x, &yaw)| quat(camera_axes(x, yaw))),
             );
-            rec.send_columns(
+            send(
+                rec,
                 format!("{path}/camera").as_str(),
-                [times()],
-                camera.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+                times(),
+                camera.columns_of_unit_batches(),
+            )?;
             rec.log_static(
                 format!("{path}/camera"),
                 &rerun::Pinhole::from_fov_and_aspect_ratio(fov_y as f32, aspect as f32)
@@ -95,44 +90,44 @@ impl Recording {
             let velocity = rerun::Arrows3D::update_fields()
                 .with_vectors(samples.iter().map(|x| f32s(x.velocity)))
                 .with_origins(samples.iter().map(|x| f32s(x.position)));
-            rec.send_columns(
+            send(
+                rec,
                 paths::drone_part(&drone, "velocity").as_str(),
-                [times()],
-                velocity.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+                times(),
+                velocity.columns_of_unit_batches(),
+            )?;
             let setpoint = rerun::Points3D::update_fields()
                 .with_positions(samples.iter().map(|x| f32s(x.commanded)));
-            rec.send_columns(
+            send(
+                rec,
                 paths::drone_part(&drone, "setpoint").as_str(),
-                [times()],
-                setpoint.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+                times(),
+                setpoint.columns_of_unit_batches(),
+            )?;
             for rotor in 0..4 {
                 let thrust = rerun::Scalars::new(samples.iter().map(|x| x.thrusts[rotor]));
-                rec.send_columns(
+                send(
+                    rec,
                     format!("{}/thrust/r{rotor}", paths::series(&drone)).as_str(),
-                    [times()],
-                    thrust.columns_of_unit_batches().map_err(ser_err)?,
-                )
-                .map_err(log_err)?;
+                    times(),
+                    thrust.columns_of_unit_batches(),
+                )?;
             }
             let energy = rerun::Scalars::new(samples.iter().map(|x| x.energy_j));
-            rec.send_columns(
+            send(
+                rec,
                 format!("{}/energy_j", paths::series(&drone)).as_str(),
-                [times()],
-                energy.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+                times(),
+                energy.columns_of_unit_batches(),
+            )?;
             let error =
                 rerun::Scalars::new(samples.iter().map(|x| x.position.distance(x.commanded)));
-            rec.send_columns(
+            send(
+                rec,
                 format!("{}/tracking_error_m", paths::series(&drone)).as_str(),
-                [times()],
-                error.columns_of_unit_batches().map_err(ser_err)?,
-            )
-            .map_err(log_err)?;
+                times(),
+                error.columns_of_unit_batches(),
+            )?;
         }
         for e in &r.events {
             rec.set_duration_secs(SIM_TIME, e.t);
@@ -170,6 +165,17 @@ impl Recording {
         rec.reset_time();
         Ok(())
     }
+}
+
+/// One archetype's columns on the `sim_time` column `times`.
+fn send(
+    rec: &rerun::RecordingStream,
+    path: &str,
+    times: TimeColumn,
+    columns: rerun::SerializationResult<impl IntoIterator<Item = rerun::SerializedComponentColumn>>,
+) -> Result<(), CliError> {
+    rec.send_columns(path, [times], columns.map_err(ser_err)?)
+        .map_err(log_err)
 }
 
 fn ser_err(e: rerun::SerializationError) -> CliError {
