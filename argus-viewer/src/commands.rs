@@ -10,6 +10,7 @@ use argus_core::set_cover::SOLVER;
 use argus_core::{
     plan_traced, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
 };
+use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -409,25 +410,19 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         ..Default::default()
     };
     let flown = Instant::now();
-    // A progress bar on a terminal's stderr (not in files or pipes).
-    let bar = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    // A progress bar on stderr (indicatif draws it only on a terminal).
+    let bar = ProgressBar::new(plan.cameras.len() as u64).with_style(
+        ProgressStyle::with_template("[{bar:30}] {pos}/{len} shots, {msg} simulated")
+            .expect("valid template")
+            .progress_chars("## "),
+    );
     let report = argus_sim::simulate_with_progress(&scenario, &plan, &options, |p| {
-        if bar {
-            let done = p.captures * 30 / p.viewpoints.max(1);
-            eprint!(
-                "\r[{}{}] {}/{} shots, {:.0} s simulated ",
-                "#".repeat(done),
-                " ".repeat(30 - done),
-                p.captures,
-                p.viewpoints,
-                p.t
-            );
-        }
+        bar.set_length(p.viewpoints as u64);
+        bar.set_position(p.captures as u64);
+        bar.set_message(format!("{:.0} s", p.t));
     })
     .map_err(CliError::input)?;
-    if bar {
-        eprintln!();
-    }
+    bar.finish_and_clear();
     let wall = flown.elapsed().as_secs_f64();
     let mut out = Output {
         stderr: format!(
