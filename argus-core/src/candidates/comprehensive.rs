@@ -31,7 +31,7 @@ use crate::geometry::{polar, Curve};
 use crate::model::Scenario;
 use glam::DVec2;
 use rayon::prelude::*;
-use std::collections::HashSet;
+use rustc_hash::FxHashSet;
 use std::f64::consts::{PI, TAU};
 
 /// Candidates at every vertex of the arrangement of CPFs and AOV arcs, each with its probes
@@ -123,7 +123,7 @@ impl CandidateGenerator for Comprehensive {
         let delta = self.nudge * scenario.camera.r_max;
         // Points closer than a thousandth of the nudge are one candidate.
         let cell = delta * 1e-3;
-        let mut seen = HashSet::new();
+        let mut seen = FxHashSet::default();
         let mut out = Vec::new();
         for (v, source) in self.vertices(scenario) {
             for position in v.probes(delta).into_iter().skip(1) {
