@@ -36,6 +36,7 @@
 //!     obstacles: vec![],
 //!     fleet: None,
 //!     altitudes: Default::default(),
+//!     tracks: Vec::new(),
 //! };
 //! let coverage = Coverage3::new(&s);
 //! // 8 m in front, 4 m up, looking back and down at the person's centre.

@@ -2,7 +2,8 @@
 //! random ways; `datasets/plaza-3d.json` is [`plaza`] with the defaults.
 
 use argus_core::file::{
-    AltitudesSpec, CameraSpec, ObstacleSpec, ScenarioFile, TargetSpec, SCENARIO_FORMAT,
+    AltitudesSpec, CameraSpec, ObstacleSpec, RandomWalkSpec, ScenarioFile, TargetSpec, TrackSpec,
+    SCENARIO_FORMAT,
 };
 use argus_core::geometry::{point_segment_distance, segments_intersect, winding_number, Segment};
 use glam::DVec2;
@@ -32,6 +33,9 @@ pub struct PlazaOptions {
     pub group_radius: f64,
     /// Camera horizontal and vertical angles of view, degrees, and range, metres.
     pub camera: (f64, f64, f64),
+    /// When set, every person walks: a random walk at this speed (m/s), turning up to 30°
+    /// a second, facing where they walk, inside the plaza, seeded from `seed` and their index.
+    pub walk_mps: Option<f64>,
 }
 
 impl Default for PlazaOptions {
@@ -46,6 +50,7 @@ impl Default for PlazaOptions {
             groups: 8,
             group_radius: 4.0,
             camera: (90.0, 60.0, 25.0),
+            walk_mps: None,
         }
     }
 }
@@ -75,6 +80,9 @@ pub fn plaza(o: &PlazaOptions) -> Result<ScenarioFile, String> {
     ];
     if let Some((name, v, _)) = checks.iter().find(|c| !c.2) {
         return Err(format!("{name} is {v}, out of range"));
+    }
+    if let Some(v) = o.walk_mps.filter(|v| !(v.is_finite() && *v > 0.0)) {
+        return Err(format!("walking speed is {v}, expected a positive speed"));
     }
     plaza_checked(o).ok_or_else(|| {
         format!(
@@ -197,6 +205,26 @@ fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {
         });
     }
     let (aov, vertical, r_max) = o.camera;
+    let tracks = match o.walk_mps {
+        Some(speed) => targets
+            .iter()
+            .enumerate()
+            .map(|(i, t)| TrackSpec {
+                target: t.id.clone(),
+                waypoints: None,
+                random_walk: Some(RandomWalkSpec {
+                    speed_mps: speed,
+                    seed: o.seed.wrapping_mul(1000).wrapping_add(i as u64),
+                    turn_deg: 30.0,
+                    step_s: 1.0,
+                    duration_s: 600.0,
+                    within: Some([[0.0, 0.0], [o.size, o.size]]),
+                    face_motion: true,
+                }),
+            })
+            .collect(),
+        None => Vec::new(),
+    };
     Some(ScenarioFile {
         format: SCENARIO_FORMAT.to_string(),
         name: None,
@@ -213,6 +241,7 @@ fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {
             step: 2.0,
             preferred_altitude: None,
         }),
+        tracks,
     })
 }
 

@@ -137,6 +137,7 @@ pub struct Candidate3 {
 ///     }],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let p = plan(&s, &Options::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);

@@ -28,6 +28,7 @@ pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let mut p = plan(&s, &Options::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

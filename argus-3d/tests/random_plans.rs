@@ -28,6 +28,7 @@ fn every_plan_of_100_random_3d_scenarios_verifies() {
                 rng.random_range(40.0..90.0),
                 rng.random_range(10.0..30.0),
             ),
+            walk_mps: None,
         };
         let Ok(file) = plaza(&options) else {
             continue;

@@ -25,6 +25,7 @@
 //!     obstacles: vec![],
 //!     fleet: None,
 //!     altitudes: Default::default(),
+//!     tracks: Vec::new(),
 //! };
 //! let coverage = Coverage::new(&scenario);
 //! // 1.5 m in front, looking back at it (heading −90°).

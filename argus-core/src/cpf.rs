@@ -98,6 +98,7 @@ impl Cpf {
     ///     obstacles: vec![],
     ///     fleet: None,
     ///     altitudes: Default::default(),
+    ///     tracks: Vec::new(),
     /// };
     /// let coverage = Coverage::new(&s);
     /// let cpf = Cpf::new(&coverage, 0);
@@ -254,6 +255,7 @@ mod tests {
             }],
             fleet: None,
             altitudes: Default::default(),
+            tracks: Vec::new(),
         }
     }
 

@@ -177,6 +177,7 @@ pub fn generate(o: &GenerateOptions) -> Result<ScenarioFile, GenerateError> {
         obstacles,
         fleet: None,
         altitudes: None,
+        tracks: Vec::new(),
     })
 }
 

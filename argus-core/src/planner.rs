@@ -136,6 +136,7 @@ pub enum PlanError {
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let p = plan(&scenario, &PlanOptions::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);

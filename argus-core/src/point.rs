@@ -39,6 +39,7 @@ pub const METHOD: &str = "point";
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let p = point::plan(&s, 0.1);
 /// assert_eq!(p.cameras.len(), 1); // two blips, one camera...

@@ -71,6 +71,7 @@ impl std::str::FromStr for HeadingRule {
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let configs = sweep(&Coverage::new(&s), DVec2::new(0.0, 3.0));
 /// assert_eq!(configs.len(), 1);
@@ -351,6 +352,7 @@ mod tests {
             obstacles: vec![],
             fleet: None,
             altitudes: Default::default(),
+            tracks: Vec::new(),
         }
     }
 

@@ -156,6 +156,7 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let mut p = plan(&s, &PlanOptions::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

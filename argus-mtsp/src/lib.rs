@@ -14,6 +14,8 @@
 //!   deterministic for a seed.
 //! * [`solve_exact`]: dynamic programming for at most 12 stops, to check the heuristic.
 //! * [`Tsplib`]: TSPLIB `.tsp` instances for benchmarks.
+//! * [`assign`]: the assignment problem (Hungarian algorithm), for handing configurations
+//!   over to drones when the plan changes.
 //!
 //! ```
 //! use argus_mtsp::{solve, Distance, Objective, Problem, SolveOptions, Stop, Fleet, Tsplib};
@@ -32,6 +34,7 @@
 //! assert!(s.value < 200.0); // the best known is about 159.6
 //! ```
 
+mod assign;
 mod cost;
 mod exact;
 mod instance;
@@ -41,6 +44,7 @@ mod solution;
 mod solve;
 mod tsplib;
 
+pub use assign::{assign, AssignError, COST_RESOLUTION};
 pub use cost::{Cost, Euclidean, Matrix};
 pub use exact::{solve_exact, MAX_EXACT_STOPS};
 pub use instance::Score;

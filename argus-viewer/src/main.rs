@@ -182,6 +182,10 @@ enum Command {
         /// Number of random walls.
         #[arg(long, default_value_t = 0, value_name = "K")]
         obstacles: usize,
+        /// With --plaza: every person walks (a seeded random walk at this speed, facing where
+        /// they walk) for `argus simulate` to follow.
+        #[arg(long, value_name = "M/S", requires = "plaza")]
+        walk: Option<f64>,
         /// Write the scenario here instead of standard output.
         #[arg(short, long, value_name = "FILE")]
         output: Option<PathBuf>,
@@ -445,6 +449,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             aov,
             r_max,
             output,
+            walk,
             ..
         } => {
             let d = PlazaOptions::default();
@@ -457,6 +462,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
                     d.camera.1,
                     r_max.unwrap_or(d.camera.2),
                 ),
+                walk_mps: walk,
                 ..d
             };
             commands::generate_plaza(&options, output.as_deref())

@@ -300,3 +300,48 @@ fn bad_options_are_refused() {
     assert_eq!(code, 2);
     assert!(err.contains("unknown method \"magic\""), "{err}");
 }
+
+#[test]
+fn bad_tracks_are_refused() {
+    let with = |tracks: Value| {
+        let mut v = base();
+        v["tracks"] = tracks;
+        v
+    };
+    refused_value(
+        with(json!([{"target": "t9", "waypoints": [{"t": 1, "at": [0, 0]}]}])),
+        &["tracks[0].target: is \"t9\", which is no target's id"],
+    );
+    refused_value(
+        with(json!([{"target": "t1"}])),
+        &["tracks[0]: needs exactly one of \"waypoints\" and \"random_walk\""],
+    );
+    refused_value(
+        with(json!([
+            {"target": "t1", "waypoints": [{"t": 2, "at": [0, 0]}, {"t": 2, "at": [1, 0]}]},
+            {"target": "t1", "random_walk": {"speed_mps": 1}}
+        ])),
+        &[
+            "tracks[0].waypoints[1].t: is 2, expected a time after 2 (the previous waypoint's)",
+            "tracks[1].target: \"t1\" already has a track (tracks[0])",
+        ],
+    );
+    refused_value(
+        with(json!([{"target": "t2", "waypoints": [{"t": 0, "at": [0, 0]}]}])),
+        &["tracks[0].waypoints[0].t: is 0, expected a time after 0 (the start"],
+    );
+    refused_value(
+        with(json!([{"target": "t2", "random_walk": {
+            "speed_mps": -1, "turn_deg": 200, "within": [[5, 5], [0, 0]]}}])),
+        &[
+            "tracks[0].random_walk.speed_mps: is -1, must be positive",
+            "tracks[0].random_walk.turn_deg: is 200, expected a value in [0, 180]",
+            "tracks[0].random_walk.within: is [[5.0, 5.0], [0.0, 0.0]]",
+        ],
+    );
+    refused_value(
+        with(json!([{"target": "t2", "random_walk": {
+            "speed_mps": 1, "step_s": 0.001, "duration_s": 1000}}])),
+        &["tracks[0].random_walk.duration_s: is 1000 s, more than 100000 steps"],
+    );
+}

@@ -32,6 +32,7 @@ fn scene(targets: Vec<Target>, obstacles: Vec<Obstacle>) -> Scenario {
         obstacles,
         fleet: None,
         altitudes: Default::default(),
+        tracks: Vec::new(),
     }
 }
 

@@ -31,6 +31,7 @@ use rayon::prelude::*;
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let c = BcpfSampling::default().candidates(&s);
 /// assert!(c.len() > 30);

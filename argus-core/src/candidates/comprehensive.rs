@@ -51,6 +51,7 @@ use std::f64::consts::{PI, TAU};
 ///     obstacles: vec![],
 ///     fleet: None,
 ///     altitudes: Default::default(),
+///     tracks: Vec::new(),
 /// };
 /// let c = Comprehensive::default().candidates(&s);
 /// assert!(c.len() > 50);

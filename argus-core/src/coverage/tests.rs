@@ -28,6 +28,7 @@ fn scene(camera: Camera, targets: Vec<Target>, obstacles: Vec<Obstacle>) -> Scen
         obstacles,
         fleet: None,
         altitudes: Default::default(),
+        tracks: Vec::new(),
     }
 }
 

@@ -10,12 +10,14 @@ mod plan_file;
 mod scenario_file;
 mod set_system;
 mod validate;
+mod validate_tracks;
 
 pub use error::{InputError, Problem};
 pub use plan_file::{Plan, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT};
 pub use scenario_file::{
-    scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, ScenarioFile, TargetSpec,
-    VehicleSpec, FLEET_OBJECTIVES, SCENARIO_FORMAT,
+    scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, RandomWalkSpec,
+    ScenarioFile, TargetSpec, TrackSpec, VehicleSpec, WaypointSpec, FLEET_OBJECTIVES,
+    SCENARIO_FORMAT,
 };
 pub use set_system::{SetConfiguration, SetSystem};
 pub use validate::{check_plan, validate_scenario};

@@ -31,6 +31,82 @@ pub struct ScenarioFile {
     /// 3D: the flying altitudes to consider (default 2 m to 20 m every 2 m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitudes: Option<AltitudesSpec>,
+    /// Moving targets (`argus simulate` replans as they move); at most one track per target,
+    /// the others stand still. Planning, verifying and recording use the poses at t = 0.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tracks: Vec<TrackSpec>,
+}
+
+/// How one target moves: give exactly one of `waypoints` and `random_walk`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TrackSpec {
+    /// Id of the target that moves.
+    pub target: String,
+    /// Poses at strictly increasing times after 0 (at 0 the target is where `targets` puts
+    /// it); the midpoint moves straight from one to the next at constant speed, and the target
+    /// stands still after the last.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub waypoints: Option<Vec<WaypointSpec>>,
+    /// A seeded random walk.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub random_walk: Option<RandomWalkSpec>,
+}
+
+/// One pose of a moving target.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct WaypointSpec {
+    /// Time, seconds (> 0, greater than the previous waypoint's).
+    pub t: f64,
+    /// Where the target's midpoint is then, `[x, y]` metres.
+    pub at: [f64; 2],
+    /// Direction the target faces then, degrees counter-clockwise from +x (it turns the short
+    /// way round). Default: the previous pose's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_deg: Option<f64>,
+}
+
+/// A seeded random walk: every `step_s` the target turns by up to `turn_deg` either way and
+/// walks on at `speed_mps`, inside `within` and at least 0.5 m from every obstacle (a step
+/// that would not be tries other headings, and else stands still). Walkers pass through each
+/// other.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RandomWalkSpec {
+    /// Walking speed, m/s (> 0).
+    pub speed_mps: f64,
+    /// Seed of the walk.
+    #[serde(default)]
+    pub seed: u64,
+    /// Largest turn per step, degrees in [0, 180] (default 30).
+    #[serde(default = "default_turn")]
+    pub turn_deg: f64,
+    /// Time between turns, seconds (> 0, default 1).
+    #[serde(default = "default_step")]
+    pub step_s: f64,
+    /// How long it walks, seconds (> 0, at most 100 000 steps; default 600); it stands still
+    /// after.
+    #[serde(default = "default_walk_duration")]
+    pub duration_s: f64,
+    /// The box `[[x_min, y_min], [x_max, y_max]]` the midpoint stays in (default: the
+    /// bounding box of the scenario's targets and obstacles).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub within: Option<[[f64; 2]; 2]>,
+    /// Whether the target turns to face where it walks, as a person does (default false:
+    /// it keeps its pose).
+    #[serde(default)]
+    pub face_motion: bool,
+}
+
+fn default_turn() -> f64 {
+    30.0
+}
+fn default_step() -> f64 {
+    1.0
+}
+fn default_walk_duration() -> f64 {
+    600.0
 }
 
 /// The flying altitudes of a 3D scenario: `min, min + step, …` up to `max`.

@@ -6,17 +6,17 @@ use crate::model::{Altitudes, Camera, Fleet, Obstacle, Scenario, Target};
 use glam::DVec2;
 use std::collections::{HashMap, HashSet};
 
-struct Problems(Vec<Problem>);
+pub(super) struct Problems(pub(super) Vec<Problem>);
 
 impl Problems {
-    fn add(&mut self, path: impl Into<String>, message: impl Into<String>) {
+    pub(super) fn add(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.0.push(Problem {
             path: path.into(),
             message: message.into(),
         });
     }
 
-    fn finite(&mut self, path: &str, v: f64) -> bool {
+    pub(super) fn finite(&mut self, path: &str, v: f64) -> bool {
         let ok = v.is_finite();
         if !ok {
             self.add(path, format!("is {v}, expected a finite number"));
@@ -24,7 +24,7 @@ impl Problems {
         ok
     }
 
-    fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
+    pub(super) fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
         let ok = p.iter().all(|v| v.is_finite());
         if !ok {
             self.add(path, format!("is {p:?}, expected finite coordinates"));
@@ -241,6 +241,12 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
     };
 
     let fleet = f.fleet.as_ref().and_then(|fl| validate_fleet(fl, &mut p));
+    let targets: Vec<Target> = targets.into_iter().map(|(_, t)| t).collect();
+    let tracks = if p.0.is_empty() {
+        super::validate_tracks::validate_tracks(&f.tracks, &targets, &obstacles, &mut p)
+    } else {
+        Vec::new()
+    };
 
     if !p.0.is_empty() {
         return Err(p.0);
@@ -257,10 +263,11 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
             tilt_max: gimbal[2],
             max_elevation: gimbal[3],
         },
-        targets: targets.into_iter().map(|(_, t)| t).collect(),
+        targets,
         obstacles,
         fleet,
         altitudes,
+        tracks,
     })
 }
 

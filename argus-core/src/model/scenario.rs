@@ -20,6 +20,8 @@ pub struct Scenario {
     pub fleet: Option<Fleet>,
     /// 3D only: the flying altitudes to consider.
     pub altitudes: Altitudes,
+    /// How targets move, at most one track per target; empty when they all stand still.
+    pub tracks: Vec<super::Track>,
 }
 
 /// The flying altitudes a 3D planner considers: `min, min + step, …` up to `max`.
@@ -150,7 +152,7 @@ impl Scenario {
     }
 }
 
-fn bounds(points: impl Iterator<Item = DVec2>) -> Option<(DVec2, DVec2)> {
+pub(crate) fn bounds(points: impl Iterator<Item = DVec2>) -> Option<(DVec2, DVec2)> {
     points.fold(None, |acc, p| match acc {
         None => Some((p, p)),
         Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
