@@ -33,8 +33,9 @@ pub struct PlazaOptions {
     pub group_radius: f64,
     /// Camera horizontal and vertical angles of view, degrees, and range, metres.
     pub camera: (f64, f64, f64),
-    /// When set, every person walks: a random walk at this speed (m/s), turning up to 30°
-    /// a second, facing where they walk, inside the plaza, seeded from `seed` and their index.
+    /// When set, every person walks: a random walk at this speed (m/s), turning up to 15°
+    /// a second, facing where they walk, inside the plaza. The people of a group share one
+    /// walk's seed (from `seed` and the group), so that a group strolls together.
     pub walk_mps: Option<f64>,
 }
 
@@ -214,8 +215,11 @@ fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {
                 waypoints: None,
                 random_walk: Some(RandomWalkSpec {
                     speed_mps: speed,
-                    seed: o.seed.wrapping_mul(1000).wrapping_add(i as u64),
-                    turn_deg: 30.0,
+                    seed: o
+                        .seed
+                        .wrapping_mul(1000)
+                        .wrapping_add((if o.groups > 0 { i % o.groups } else { i }) as u64),
+                    turn_deg: 15.0,
                     step_s: 1.0,
                     duration_s: 600.0,
                     within: Some([[0.0, 0.0], [o.size, o.size]]),

@@ -6,17 +6,23 @@
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
 //! - [`mission`]: each drone's tasks: climb-over paths, captures, landing;
-//! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy.
+//! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy, what the
+//!   fleet covers over time;
+//! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning, Hungarian
+//!   handover, local tracking.
 //!
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
 
 pub mod controller;
 pub mod mission;
 pub mod simulate;
+pub mod surveil;
 pub mod vehicle;
 
 pub use controller::Gains;
 pub use simulate::{
-    simulate, simulate_with_progress, Capture, Event, Progress, Sample, SimOptions, SimReport,
+    simulate, simulate_with_progress, surveil, Capture, CoverageSample, Event, Progress, Replan,
+    Sample, SimOptions, SimReport,
 };
+pub use surveil::Surveillance;
 pub use vehicle::Vehicle;

@@ -35,6 +35,9 @@ pub enum Task {
         /// Hold time before the shot, s.
         dwell_s: f64,
     },
+    /// Hold a configuration and keep its targets in view as they move, until re-tasked
+    /// ([`crate::surveil`]).
+    Track(Box<crate::surveil::Watch>),
     /// Descend to the pad and switch the motors off.
     Land,
 }
@@ -55,6 +58,14 @@ pub enum MissionError {
     /// The plan has no routes.
     #[error("the plan has no routes: plan with a fleet (--drones K) first")]
     NoRoutes,
+    /// A replan failed.
+    #[error("replanning at {t:.1} s: {message}")]
+    Replan {
+        /// Simulated time, s.
+        t: f64,
+        /// The planner's error.
+        message: String,
+    },
 }
 
 /// The pad of drone `k`.
@@ -133,12 +144,33 @@ impl Leg<'_> {
             at = p;
         }
         if !cameras.is_empty() || at.distance(from) > 0.0 {
-            let above = self.home + DVec3::Z * self.altitude.max(1.0);
-            tasks.push(Task::Fly(path(self.scenario, at, above, self.drone)?));
+            tasks.extend(homeward(
+                self.scenario,
+                at,
+                self.home,
+                self.altitude,
+                self.drone,
+            )?);
+        } else {
+            tasks.push(Task::Land);
         }
-        tasks.push(Task::Land);
         Ok(tasks)
     }
+}
+
+/// Fly from `from` to above `home` (at `altitude`, at least 1 m) and land there.
+pub fn homeward(
+    scenario: &Scenario,
+    from: DVec3,
+    home: DVec3,
+    altitude: f64,
+    layer: (usize, usize),
+) -> Result<Vec<Task>, MissionError> {
+    let above = home + DVec3::Z * altitude.max(1.0);
+    Ok(vec![
+        Task::Fly(path(scenario, from, above, layer)?),
+        Task::Land,
+    ])
 }
 
 /// The cameras still to visit among `tasks`.

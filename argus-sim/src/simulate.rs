@@ -1,12 +1,15 @@
 //! The simulation: one rapier3d rigid body per drone, rotor thrusts from the controller at
-//! every physics step, static colliders for obstacles and targets, captures checked with the
-//! coverage predicate from the actual simulated pose.
+//! every physics step, static colliders for obstacles and targets (kinematic ones for moving
+//! targets), captures and what is covered now checked with the coverage predicate from the
+//! actual simulated pose.
 
 use crate::controller::{control, Gains, Setpoint, State};
-use crate::mission::{cameras_in, missions, pad, Leg, MissionError, Task};
+use crate::mission::{cameras_in, homeward, missions, pad, Leg, MissionError, Task};
+use crate::surveil::{choose, offers, tasks_to, travel, Offer, Surveillance};
 use crate::vehicle::Vehicle;
 use argus_3d::{Coverage3, Pose3};
-use argus_core::file::Plan;
+use argus_core::file::{Plan, SetSystem};
+use argus_core::geometry::point_segment_distance;
 use argus_core::{CameraPose, Coverage, Scenario};
 use glam::{DMat3, DQuat, DVec3};
 use rapier3d_f64::prelude::*;
@@ -38,6 +41,11 @@ pub struct SimOptions {
     /// Drones to remove during the run: (drone index, time in s). The others take over its
     /// viewpoints not yet captured.
     pub failures: Vec<(usize, f64)>,
+    /// How often what the fleet covers now is computed, per second.
+    pub coverage_hz: f64,
+    /// Whether flying drones keep apart on their own when their setpoints conflict (see
+    /// [`SEPARATION_M`]); off, only the plan keeps them apart.
+    pub separation: bool,
 }
 
 impl Default for SimOptions {
@@ -54,6 +62,8 @@ impl Default for SimOptions {
             dwell_s: 1.0,
             depot: DVec3::ZERO,
             failures: Vec::new(),
+            coverage_hz: 2.0,
+            separation: true,
         }
     }
 }
@@ -63,9 +73,10 @@ impl Default for SimOptions {
 pub struct Event {
     /// Simulated time, s.
     pub t: f64,
-    /// Drone index.
-    pub drone: usize,
-    /// `takeoff`, `arrive`, `capture`, `land`, `collision`, `failure`, `reroute`.
+    /// Drone index; `None` for the fleet as a whole (`replan`).
+    pub drone: Option<usize>,
+    /// `takeoff`, `arrive`, `capture`, `land`, `collision`, `failure`, `reroute`, `replan`,
+    /// `handover`.
     pub kind: &'static str,
     /// What happened, for the log.
     pub text: String,
@@ -109,8 +120,30 @@ pub struct Capture {
     pub planned: Vec<usize>,
 }
 
-/// The outcome of a run.
+/// What the fleet covered at one time: every target some flying drone's camera fully covers
+/// from its actual position, with its gimbal's pan and tilt, on the targets' poses then.
 #[derive(Debug, Clone, PartialEq)]
+pub struct CoverageSample {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Targets covered (indices, ascending).
+    pub covered: Vec<usize>,
+}
+
+/// One replan of a surveillance run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Replan {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Configurations the planner offered on the targets' poses then.
+    pub configurations: usize,
+    /// Per drone, the configuration it was sent to or told to keep (`None`: none; it carries
+    /// on with what it did).
+    pub assigned: Vec<Option<Offer>>,
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct SimReport {
     /// Per drone, its sampled states.
     pub samples: Vec<Vec<Sample>>,
@@ -126,6 +159,12 @@ pub struct SimReport {
     pub duration_s: f64,
     /// Whether every drone landed before the time ran out.
     pub completed: bool,
+    /// What the fleet covered, [`SimOptions::coverage_hz`] times a second.
+    pub coverage: Vec<CoverageSample>,
+    /// Number of targets.
+    pub targets: usize,
+    /// Surveillance runs: every replan, in time order.
+    pub replans: Vec<Replan>,
 }
 
 impl SimReport {
@@ -155,6 +194,49 @@ impl SimReport {
         let n = errors.len().max(1) as f64;
         let rms = (errors.iter().map(|e| e * e).sum::<f64>() / n).sqrt();
         (rms, errors.iter().copied().fold(0.0, f64::max))
+    }
+
+    /// The mean fraction of all targets covered at the samples in `[from, to]`; `None`
+    /// without samples there.
+    ///
+    /// ```
+    /// # use argus_sim::{CoverageSample, SimReport};
+    /// let mut r = SimReport::default();
+    /// r.targets = 4;
+    /// r.coverage = vec![
+    ///     CoverageSample { t: 0.0, covered: vec![] },
+    ///     CoverageSample { t: 1.0, covered: vec![0, 1, 2] },
+    ///     CoverageSample { t: 2.0, covered: vec![0, 1, 2, 3] },
+    /// ];
+    /// assert_eq!(r.coverage_fraction(1.0, 2.0), Some(0.875));
+    /// assert_eq!(r.coverage_fraction(5.0, 9.0), None);
+    /// ```
+    pub fn coverage_fraction(&self, from: f64, to: f64) -> Option<f64> {
+        let inside: Vec<f64> = self
+            .coverage
+            .iter()
+            .filter(|c| c.t >= from && c.t <= to)
+            .map(|c| c.covered.len() as f64 / self.targets.max(1) as f64)
+            .collect();
+        (!inside.is_empty()).then(|| inside.iter().sum::<f64>() / inside.len() as f64)
+    }
+
+    /// Time of the first sample at which every drone sent out at the first replan had
+    /// arrived (its first `arrive` event); `None` if some never did.
+    pub fn settled_at(&self) -> Option<f64> {
+        let first = self.replans.first()?;
+        first
+            .assigned
+            .iter()
+            .enumerate()
+            .filter(|(_, a)| a.is_some())
+            .map(|(k, _)| {
+                self.events
+                    .iter()
+                    .find(|e| e.drone == Some(k) && e.kind == "arrive")
+                    .map(|e| e.t)
+            })
+            .try_fold(0.0, |acc: f64, t| t.map(|t| acc.max(t)))
     }
 
     /// Root mean square of the position errors at capture, m.
@@ -190,11 +272,33 @@ enum Checker<'s> {
 }
 
 impl Checker<'_> {
+    fn new(s: &Scenario) -> Checker<'_> {
+        if s.is_3d() {
+            Checker::Solid(Coverage3::new(s))
+        } else {
+            Checker::Flat(Coverage::new(s))
+        }
+    }
+
     fn scenario(&self) -> &Scenario {
         match self {
             Checker::Flat(c) => c.scenario(),
             Checker::Solid(c) => c.scenario(),
         }
+    }
+
+    /// The targets a camera at `position` with pan `yaw` and tilt `tilt` fully covers; only
+    /// those within range of it are put to the predicate.
+    fn covered(&self, position: DVec3, yaw: f64, tilt: f64) -> Vec<usize> {
+        let s = self.scenario();
+        let reach = s.camera.r_max;
+        (0..s.targets.len())
+            .filter(|&t| {
+                let target = &s.targets[t];
+                point_segment_distance(position.truncate(), &target.segment()) <= reach
+                    && self.covers(position, yaw, tilt, t)
+            })
+            .collect()
     }
 
     fn covers(&self, position: DVec3, yaw: f64, tilt: f64, t: usize) -> bool {
@@ -247,8 +351,10 @@ pub struct Progress {
     pub t: f64,
     /// Shots taken so far.
     pub captures: usize,
-    /// Viewpoints of the plan.
+    /// Viewpoints of the plan (of the latest replan when surveilling).
     pub viewpoints: usize,
+    /// Targets covered at the latest coverage sample.
+    pub covered: usize,
 }
 
 /// [`simulate`], calling `progress` once per simulated second.
@@ -256,14 +362,72 @@ pub fn simulate_with_progress(
     scenario: &Scenario,
     plan: &Plan,
     o: &SimOptions,
+    progress: impl FnMut(Progress),
+) -> Result<SimReport, MissionError> {
+    let tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
+    run(scenario, tasks, Mode::Routes(plan), o, progress)
+}
+
+/// Watch `scenario`'s moving targets with `drones` drones: replan every
+/// [`Surveillance::replan_s`], hand configurations over with the Hungarian algorithm, track
+/// locally in between, and fly home when [`Surveillance::until_s`] is reached
+/// ([`crate::surveil`]). `o.duration_s` still ends the run. Failures hand the failed drone's
+/// targets over at once (an immediate replan). Calls `progress` once per simulated second.
+///
+/// ```
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// use argus_sim::surveil::{default_planner, Surveillance};
+/// // One target that walks 1.2 m east in 6 s.
+/// let s = argus_core::file::parse_scenario(r#"{"format": "argus-scenario/1",
+///     "camera": {"aov_deg": 75, "r_max": 3},
+///     "targets": [{"id": "t1", "a": [4, 4], "b": [4.4, 4]}],
+///     "tracks": [{"target": "t1", "waypoints": [{"t": 6, "at": [5.2, 4]}]}]}"#,
+///     "walk.json", "walk")?;
+/// let watching = Surveillance { replan_s: 3.0, until_s: 15.0, planner: &default_planner };
+/// let o = argus_sim::SimOptions { altitude: 1.0, speed_mps: 2.0, ..Default::default() };
+/// let r = argus_sim::surveil(&s, 1, &o, &watching, |_| {})?;
+/// assert_eq!(r.replans.len(), 5); // at 0, 3, 6, 9 and 12 s
+/// assert!(r.completed && r.collisions.is_empty());
+/// assert!(r.coverage_fraction(9.0, 15.0).unwrap() > 0.9);
+/// # Ok(()) }
+/// ```
+pub fn surveil(
+    scenario: &Scenario,
+    drones: usize,
+    o: &SimOptions,
+    watching: &Surveillance<'_>,
+    progress: impl FnMut(Progress),
+) -> Result<SimReport, MissionError> {
+    let mode = Mode::Watch {
+        s: *watching,
+        sets: SetSystem::default(),
+        next: 0.0,
+        ended: false,
+    };
+    run(scenario, vec![vec![Task::Land]; drones], mode, o, progress)
+}
+
+/// What the fleet is doing: flying routes, or watching moving targets.
+enum Mode<'a> {
+    Routes(&'a Plan),
+    Watch {
+        s: Surveillance<'a>,
+        /// The latest replan's configurations.
+        sets: SetSystem,
+        /// When the next replan is due, s.
+        next: f64,
+        /// Whether the drones have been sent home.
+        ended: bool,
+    },
+}
+
+fn run(
+    scenario: &Scenario,
+    mut tasks: Vec<Vec<Task>>,
+    mut mode: Mode<'_>,
+    o: &SimOptions,
     mut progress: impl FnMut(Progress),
 ) -> Result<SimReport, MissionError> {
-    let mut tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
-    let checker = if scenario.is_3d() {
-        Checker::Solid(Coverage3::new(scenario))
-    } else {
-        Checker::Flat(Coverage::new(scenario))
-    };
     let v = &o.vehicle;
     let dt = 1.0 / o.rate_hz;
     let mut world = PhysicsWorld::new();
@@ -279,18 +443,27 @@ pub fn simulate_with_progress(
         let h = o.height.unwrap_or(1000.0);
         for e in o.edges() {
             names.push((
-                world_wall(&mut world, e.a, e.b, 0.0, h),
+                world_wall(&mut world, e.a, e.b, 0.0, h, None),
                 format!("obstacle {}", o.id),
             ));
         }
     }
-    for t in &scenario.targets {
+    // Moving targets with a height are kinematic bodies, moved to their track's pose each step.
+    let mut movers: Vec<(usize, RigidBodyHandle)> = Vec::new();
+    for (i, t) in scenario.targets.iter().enumerate() {
         if let Some(h) = t.height {
-            let handle = world_wall(&mut world, t.a, t.b, t.base, t.base + h);
+            let body = scenario
+                .tracks
+                .iter()
+                .any(|k| k.target == i)
+                .then(|| world.insert_body(RigidBodyBuilder::kinematic_position_based()));
+            let handle = world_wall(&mut world, t.a, t.b, t.base, t.base + h, body);
             names.push((handle, format!("target {}", t.id)));
+            movers.extend(body.map(|b| (i, b)));
         }
     }
-    let drones: Vec<(RigidBodyHandle, ColliderHandle)> = (0..tasks.len())
+    let n = tasks.len();
+    let drones: Vec<(RigidBodyHandle, ColliderHandle)> = (0..n)
         .map(|k| {
             let body = RigidBodyBuilder::dynamic()
                 .translation(pad(o.depot, k) + DVec3::Z * v.radius_m)
@@ -313,7 +486,6 @@ pub fn simulate_with_progress(
             .map(|(_, n)| n.clone())
             .unwrap_or_default()
     };
-    let n = drones.len();
     let mut phase = vec![Phase::Ready; n];
     let mut thrusts = vec![[0.0; 4]; n];
     let mut energy = vec![0.0; n];
@@ -327,29 +499,118 @@ pub fn simulate_with_progress(
     let mut tilt = vec![0.0; n];
     let mut report = SimReport {
         samples: vec![Vec::new(); n],
-        events: Vec::new(),
-        captures: Vec::new(),
         energy_j: vec![0.0; n],
-        collisions: Vec::new(),
-        duration_s: 0.0,
-        completed: false,
+        targets: scenario.targets.len(),
+        ..Default::default()
     };
     let mut touching: BTreeSet<(usize, String)> = BTreeSet::new();
     let sample_every = (o.rate_hz / o.sample_hz).round().max(1.0) as u64;
+    let cover_every = (o.rate_hz / o.coverage_hz).round().max(1.0) as u64;
     let steps = (o.duration_s * o.rate_hz).ceil() as u64;
+    let mut now = scenario.clone();
+    let no_plan = Plan {
+        format: argus_core::file::PLAN_FORMAT.into(),
+        scenario: scenario.name.clone(),
+        method: String::new(),
+        cameras: Vec::new(),
+        uncoverable: Vec::new(),
+        stats: Default::default(),
+        routes: Vec::new(),
+    };
+    let mut airborne: Vec<Option<(DVec3, f64, f64)>> = vec![None; n];
     for step in 0..=steps {
         let t = step as f64 * dt;
+        if scenario.moving() {
+            now = scenario.at(t);
+            for &(i, body) in &movers {
+                let (at, heading) = scenario.tracks.iter().find(|k| k.target == i).map_or(
+                    (
+                        scenario.targets[i].midpoint(),
+                        scenario.targets[i].pose.to_angle(),
+                    ),
+                    |k| k.pose_at(t),
+                );
+                let from = scenario.targets[i].midpoint();
+                let turn = heading - scenario.targets[i].pose.to_angle();
+                // The collider sits at the start pose in the body's frame: move the frame so
+                // that the start pose lands on the current one.
+                let r = DQuat::from_rotation_z(turn);
+                let shift = at.extend(0.0) - r * from.extend(0.0);
+                world.bodies[body].set_next_kinematic_position(Pose::from_parts(shift, r));
+            }
+        }
         for &(k, at) in &o.failures {
             if k < n && t >= at && !matches!(phase[k], Phase::Failed | Phase::Done) {
                 world.remove_body_with_colliders(drones[k].0, true);
+                match &mut mode {
+                    Mode::Routes(plan) => {
+                        let mut fleet = Fleet {
+                            tasks: &mut tasks,
+                            phase: &mut phase,
+                            setpoints: &setpoints,
+                        };
+                        fleet.fail(k, t, scenario, plan, o, &mut report)?;
+                    }
+                    Mode::Watch { next, .. } => {
+                        phase[k] = Phase::Failed;
+                        report.events.push(Event {
+                            t,
+                            drone: Some(k),
+                            kind: "failure",
+                            text: format!("d{} fails; its targets are handed over", k + 1),
+                        });
+                        *next = t;
+                    }
+                }
+            }
+        }
+        if let Mode::Watch {
+            s,
+            sets,
+            next,
+            ended,
+            ..
+        } = &mut mode
+        {
+            if !*ended && t >= s.until_s {
+                *ended = true;
+                for k in 0..n {
+                    if matches!(phase[k], Phase::Task { .. }) {
+                        let home = pad(o.depot, k);
+                        let from = setpoints[k].position;
+                        tasks[k] = homeward(&now, from, home, o.altitude, (k, n))?;
+                        phase[k] = Phase::Task {
+                            i: 0,
+                            since: t,
+                            leg: 0,
+                        };
+                    }
+                }
+                report.events.push(Event {
+                    t,
+                    drone: None,
+                    kind: "replan",
+                    text: format!("watch over after {:.1} s: every drone flies home", t),
+                });
+            } else if !*ended && t >= *next {
+                *sets = (s.planner)(&now).map_err(|message| MissionError::Replan { t, message })?;
                 let mut fleet = Fleet {
                     tasks: &mut tasks,
                     phase: &mut phase,
                     setpoints: &setpoints,
                 };
-                fleet.fail(k, t, scenario, plan, o, &mut report)?;
+                fleet.hand_over(t, &now, sets, o, &mut report)?;
+                while *next <= t {
+                    *next += s.replan_s;
+                }
             }
         }
+        // Watches capture nothing: their drones get an empty plan.
+        let plan = match &mode {
+            Mode::Routes(plan) => *plan,
+            Mode::Watch { .. } => &no_plan,
+        };
+        let mut states: Vec<Option<State>> = vec![None; n];
         for k in 0..n {
             if phase[k] == Phase::Failed {
                 continue;
@@ -377,13 +638,26 @@ pub fn simulate_with_progress(
                 o,
                 k,
                 plan,
-                &checker,
+                &now,
                 &mut report,
             );
-            let command = if phase[k] == Phase::Done || phase[k] == Phase::Ready {
-                [0.0; 4]
-            } else {
+            states[k] = Some(state);
+        }
+        let flying: Vec<bool> = phase
+            .iter()
+            .map(|p| matches!(p, Phase::Task { .. }))
+            .collect();
+        if o.separation {
+            separate(&mut setpoints, &flying, &now);
+        }
+        for k in 0..n {
+            airborne[k] = None;
+            let Some(state) = states[k] else { continue };
+            let command = if flying[k] {
+                airborne[k] = Some((state.position, setpoints[k].yaw, tilt[k]));
                 control(v, &o.gains, &state, &setpoints[k])
+            } else {
+                [0.0; 4]
             };
             thrusts[k] = v.motor_step(thrusts[k], command, dt);
             energy[k] += v.power_w(thrusts[k]) * dt;
@@ -408,6 +682,17 @@ pub fn simulate_with_progress(
                 });
             }
         }
+        if step % cover_every == 0 {
+            let checker = Checker::new(&now);
+            let mut covered: Vec<usize> = airborne
+                .iter()
+                .flatten()
+                .flat_map(|&(p, yaw, tilt)| checker.covered(p, yaw, tilt))
+                .collect();
+            covered.sort_unstable();
+            covered.dedup();
+            report.coverage.push(CoverageSample { t, covered });
+        }
         world.step();
         for pair in world.narrow_phase.contact_pairs() {
             if !pair.has_any_active_contact() {
@@ -429,7 +714,7 @@ pub fn simulate_with_progress(
                     report.collisions.push((k, what.clone()));
                     report.events.push(Event {
                         t,
-                        drone: k,
+                        drone: Some(k),
                         kind: "collision",
                         text: format!("d{} hit {what}", k + 1),
                     });
@@ -441,12 +726,21 @@ pub fn simulate_with_progress(
             progress(Progress {
                 t,
                 captures: report.captures.len(),
-                viewpoints: plan.cameras.len(),
+                viewpoints: match &mode {
+                    Mode::Routes(plan) => plan.cameras.len(),
+                    Mode::Watch { .. } => report
+                        .replans
+                        .last()
+                        .map_or(0, |r| r.assigned.iter().flatten().count()),
+                },
+                covered: report.coverage.last().map_or(0, |c| c.covered.len()),
             });
         }
-        if phase
-            .iter()
-            .all(|p| matches!(p, Phase::Done | Phase::Failed))
+        let watching = matches!(mode, Mode::Watch { ended: false, .. });
+        if !watching
+            && phase
+                .iter()
+                .all(|p| matches!(p, Phase::Done | Phase::Failed))
         {
             report.completed = true;
             break;
@@ -501,7 +795,7 @@ impl Fleet<'_> {
         };
         report.events.push(Event {
             t,
-            drone: k,
+            drone: Some(k),
             kind: "failure",
             text: format!("d{} fails; viewpoints left: {}", k + 1, names(&unvisited)),
         });
@@ -570,7 +864,7 @@ impl Fleet<'_> {
             }
             report.events.push(Event {
                 t,
-                drone: j,
+                drone: Some(j),
                 kind: "reroute",
                 text: format!("d{} takes over {} from d{}", j + 1, names(&extra[s]), k + 1),
             });
@@ -579,13 +873,152 @@ impl Fleet<'_> {
     }
 }
 
-/// A thin static box along `a → b` from `z0` to `z1` (10 cm thick).
+impl Fleet<'_> {
+    /// Send the drones still in the run to configurations for the targets where `now` has
+    /// them: one per drone, chosen among `plan`'s cameras and the views the drones hold
+    /// ([`choose`]), matched with the least total travel ([`argus_mtsp::assign`]). Logs the
+    /// replan and every handover, a target whose drone changes.
+    fn hand_over(
+        &mut self,
+        t: f64,
+        now: &Scenario,
+        sets: &SetSystem,
+        o: &SimOptions,
+        report: &mut SimReport,
+    ) -> Result<(), MissionError> {
+        let n = self.tasks.len();
+        let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
+        let checker = Checker::new(now);
+        let mut all = offers(sets, now, o.altitude);
+        // Each drone's commitment: the watch it holds or flies to, where that watch would be
+        // now, with what it would cover from there.
+        for &k in &alive {
+            let Phase::Task { i, .. } = self.phase[k] else {
+                continue;
+            };
+            let Some(w) = self.tasks[k][i..].iter().find_map(|task| match task {
+                Task::Track(w) => Some(w),
+                _ => None,
+            }) else {
+                continue;
+            };
+            let (position, yaw) = w.follow(now);
+            all.push(Offer {
+                camera: w.camera,
+                holder: Some(k),
+                position,
+                yaw,
+                tilt: w.tilt,
+                covers: checker.covered(position, yaw, w.tilt),
+            });
+        }
+        let chosen = choose(&all, now.targets.len(), alive.len());
+        let mut costs = Vec::with_capacity(alive.len());
+        for &k in &alive {
+            let from = self.setpoints[k].position;
+            let row: Result<Vec<f64>, MissionError> = chosen
+                .iter()
+                .map(|&c| travel(now, from, all[c].position, (k, n)))
+                .collect();
+            costs.push(row?);
+        }
+        let matched = argus_mtsp::assign(&costs).expect("path lengths are finite");
+        let mut assigned = vec![None; n];
+        let (mut travelled, mut kept) = (0.0, 0);
+        for (i, &k) in alive.iter().enumerate() {
+            let Some(j) = matched[i] else { continue };
+            let offer = &all[chosen[j]];
+            travelled += costs[i][j];
+            let w = offer.watch(now);
+            if offer.holder == Some(k) {
+                // It keeps its commitment: the watch is anchored anew where it is going.
+                kept += 1;
+                if let Phase::Task { i, since, leg } = self.phase[k] {
+                    let at = i + self.tasks[k][i..]
+                        .iter()
+                        .position(|task| matches!(task, Task::Track(_)))
+                        .expect("a held watch");
+                    self.tasks[k][at] = Task::Track(Box::new(w));
+                    self.phase[k] = Phase::Task { i, since, leg };
+                }
+            } else {
+                self.tasks[k] = tasks_to(now, self.setpoints[k].position, w, (k, n))?;
+                self.phase[k] = match self.phase[k] {
+                    Phase::Task { .. } => Phase::Task {
+                        i: 0,
+                        since: t,
+                        leg: 0,
+                    },
+                    _ => Phase::Ready,
+                };
+            }
+            assigned[k] = Some(offer.clone());
+        }
+        let covered: BTreeSet<usize> = chosen
+            .iter()
+            .flat_map(|&c| all[c].covers.iter().copied())
+            .collect();
+        report.events.push(Event {
+            t,
+            drone: None,
+            kind: "replan",
+            text: format!(
+                "{} configurations for {} targets; {} drones keep theirs, {} are sent to new ones; together they cover {}; {:.1} m of travel",
+                sets.configurations.len(),
+                now.targets.len(),
+                kept,
+                chosen.len() - kept,
+                covered.len(),
+                travelled
+            ),
+        });
+        // Handovers: each target's drone before and after.
+        let owners = |assigned: &[Option<Offer>]| {
+            let mut owner = vec![None; now.targets.len()];
+            for (k, a) in assigned.iter().enumerate() {
+                for &t in a.iter().flat_map(|a| a.covers.iter()) {
+                    owner[t].get_or_insert(k);
+                }
+            }
+            owner
+        };
+        if let Some(last) = report.replans.last() {
+            let (before, after) = (owners(&last.assigned), owners(&assigned));
+            let mut moves: std::collections::BTreeMap<(usize, usize), Vec<&str>> =
+                Default::default();
+            for (i, (b, a)) in before.iter().zip(&after).enumerate() {
+                if let (Some(b), Some(a)) = (b, a) {
+                    if b != a {
+                        moves.entry((*b, *a)).or_default().push(&now.targets[i].id);
+                    }
+                }
+            }
+            for ((from, to), ids) in moves {
+                report.events.push(Event {
+                    t,
+                    drone: Some(to),
+                    kind: "handover",
+                    text: format!("{}: d{} → d{}", ids.join(", "), from + 1, to + 1),
+                });
+            }
+        }
+        report.replans.push(Replan {
+            t,
+            configurations: sets.configurations.len(),
+            assigned,
+        });
+        Ok(())
+    }
+}
+
+/// A thin box along `a → b` from `z0` to `z1` (10 cm thick), static or on `body`.
 fn world_wall(
     world: &mut PhysicsWorld,
     a: glam::DVec2,
     b: glam::DVec2,
     z0: f64,
     z1: f64,
+    body: Option<RigidBodyHandle>,
 ) -> ColliderHandle {
     let d = b - a;
     let centre = ((a + b) * 0.5).extend((z0 + z1) * 0.5);
@@ -593,7 +1026,73 @@ fn world_wall(
     let collider = ColliderBuilder::cuboid(d.length() * 0.5, 0.05, (z1 - z0).max(1e-3) * 0.5)
         .translation(centre)
         .rotation(Vector::Z * yaw);
-    world.insert_collider(collider, None)
+    world.insert_collider(collider, body)
+}
+
+/// Setpoints of two flying drones closer than this, horizontally and vertically, are in
+/// conflict, m.
+pub const SEPARATION_M: f64 = 1.2;
+
+/// Keep flying drones apart: where two setpoints conflict ([`SEPARATION_M`]), the drone of
+/// the higher index steps aside horizontally to [`SEPARATION_M`] from the other, away from
+/// it (or along a turn of that when the way is not [`crate::surveil::clear`]), else upwards.
+/// Its task moves its setpoint back once the conflict is over. Cruise layers keep transits
+/// apart already; this catches what they do not: slides and tracking at a shared altitude,
+/// descents past a drone that holds, two drones sent to one place.
+fn separate(setpoints: &mut [Setpoint], flying: &[bool], now: &Scenario) {
+    for k in 0..setpoints.len() {
+        if !flying[k] {
+            continue;
+        }
+        for j in 0..k {
+            let (a, b) = (setpoints[j].position, setpoints[k].position);
+            let away = b.truncate() - a.truncate();
+            if !flying[j] || away.length() >= SEPARATION_M || (a.z - b.z).abs() >= SEPARATION_M {
+                continue;
+            }
+            let dir = if away.length() > 1e-6 {
+                away.normalize()
+            } else {
+                glam::DVec2::X
+            };
+            let aside = [0.0, 90.0, -90.0, 180.0]
+                .iter()
+                .map(|deg: &f64| {
+                    a.truncate()
+                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * SEPARATION_M
+                })
+                .find(|&p| crate::surveil::clear(now, b.truncate(), p, b.z));
+            match aside {
+                Some(p) => setpoints[k].position = p.extend(b.z),
+                None => setpoints[k].position.z = a.z + SEPARATION_M,
+            }
+            // Hold there: no feed-forward carrying it on into the other.
+            setpoints[k].velocity = DVec3::ZERO;
+        }
+    }
+}
+
+/// Deceleration of the setpoint as it comes to a path corner, a configuration or the ground,
+/// m/s²: it stops there instead of overshooting at cruise speed.
+pub const BRAKE_MPS2: f64 = 2.0;
+
+/// Descent speed when landing, m/s.
+pub const LANDING_MPS: f64 = 0.5;
+
+/// Move the setpoint one step of `dt` towards `goal` at up to `speed`, braking at
+/// [`BRAKE_MPS2`] to stop there; whether it is there.
+fn approach(sp: &mut Setpoint, goal: DVec3, speed: f64, dt: f64) -> bool {
+    let to = goal - sp.position;
+    let speed = speed.min((2.0 * BRAKE_MPS2 * to.length()).sqrt());
+    if to.length() > speed * dt {
+        sp.velocity = to.normalize() * speed;
+        sp.position += sp.velocity * dt;
+        false
+    } else {
+        sp.position = goal;
+        sp.velocity = DVec3::ZERO;
+        true
+    }
 }
 
 /// Move drone `k`'s mission on by one step: pick the setpoint, detect arrival, capture.
@@ -610,13 +1109,13 @@ fn advance(
     o: &SimOptions,
     k: usize,
     plan: &Plan,
-    checker: &Checker<'_>,
+    now: &Scenario,
     report: &mut SimReport,
 ) {
     let event = |report: &mut SimReport, kind: &'static str, text: String| {
         report.events.push(Event {
             t,
-            drone: k,
+            drone: Some(k),
             kind,
             text,
         })
@@ -649,16 +1148,9 @@ fn advance(
                 match task {
                     Task::Fly(points) => {
                         let goal = points[leg];
-                        // A carrot that moves towards the goal at cruise speed.
-                        let to = goal - sp.position;
-                        let step = o.speed_mps * dt;
-                        if to.length() > step {
-                            sp.velocity = to.normalize() * o.speed_mps;
-                            sp.position += sp.velocity * dt;
+                        if !approach(sp, goal, o.speed_mps, dt) {
                             return;
                         }
-                        sp.position = goal;
-                        sp.velocity = DVec3::ZERO;
                         if leg + 1 < points.len() {
                             *phase = Phase::Task {
                                 i,
@@ -709,7 +1201,8 @@ fn advance(
                         }
                         let cam = &plan.cameras[*camera];
                         let planned_position = cam.position.with_altitude(o.altitude);
-                        let scenario = checker.scenario();
+                        let scenario = now;
+                        let checker = Checker::new(now);
                         let planned: Vec<usize> = cam
                             .covers
                             .iter()
@@ -717,9 +1210,7 @@ fn advance(
                             .collect();
                         // The stabilised gimbal holds the planned pan and tilt; the body's yaw only
                         // has to bring it within the gimbal's pan range.
-                        let covered: Vec<usize> = (0..scenario.targets.len())
-                            .filter(|&x| checker.covers(state.position, *yaw, *tilt, x))
-                            .collect();
+                        let covered = checker.covered(state.position, *yaw, *tilt);
                         let kept = planned.iter().filter(|x| covered.contains(x)).count();
                         event(
                             report,
@@ -742,6 +1233,24 @@ fn advance(
                         });
                         *phase = next;
                     }
+                    Task::Track(w) => {
+                        // Slide the setpoint towards where the watch wants it at cruise
+                        // speed; turn at the yaw rate; the gimbal at once.
+                        let (want, yaw) = w.follow(now);
+                        approach(sp, want, o.speed_mps, dt);
+                        let turn = argus_core::geometry::normalize_signed(yaw - sp.yaw);
+                        sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
+                        *tilt = w.tilt;
+                        if leg == 0
+                            && argus_core::geometry::normalize_signed(yaw_now - yaw).abs()
+                                < 2f64.to_radians()
+                            && state.position.distance(want) < 0.25
+                        {
+                            event(report, "arrive", format!("d{} at its configuration", k + 1));
+                            *phase = Phase::Task { i, since, leg: 1 };
+                        }
+                        return;
+                    }
                     Task::Land => {
                         let ground = pad(o.depot, k) + DVec3::Z * o.vehicle.radius_m;
                         if leg == 0 {
@@ -749,15 +1258,9 @@ fn advance(
                             *phase = Phase::Task { i, since, leg: 1 };
                             return;
                         }
-                        let to = ground - sp.position;
-                        let step = 0.5 * dt;
-                        if to.length() > step {
-                            sp.velocity = to.normalize() * 0.5;
-                            sp.position += sp.velocity * dt;
+                        if !approach(sp, ground, LANDING_MPS, dt) {
                             return;
                         }
-                        sp.position = ground;
-                        sp.velocity = DVec3::ZERO;
                         if state.position.z < ground.z + 0.05 && state.velocity.length() < 0.1 {
                             event(report, "land", format!("d{} lands", k + 1));
                             *phase = Phase::Done;

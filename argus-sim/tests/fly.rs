@@ -69,6 +69,8 @@ fn three_drones_fly_the_plaza_plan() {
 }
 
 /// Collision detection is real: two drones sent to the same spot hit each other.
+/// Collisions are detected and reported: two drones sent to one spot, with the separation
+/// that would keep them apart switched off.
 #[test]
 fn two_drones_at_one_spot_collide() {
     let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
@@ -83,6 +85,7 @@ fn two_drones_at_one_spot_collide() {
         speed_mps: 4.0,
         duration_s: 300.0,
         depot: glam::DVec3::new(50.0, 50.0, 0.0),
+        separation: false,
         ..Default::default()
     };
     let r = simulate(&small, &plan, &o).unwrap();
@@ -94,6 +97,19 @@ fn two_drones_at_one_spot_collide() {
         r.collisions
     );
     assert!(r.events.iter().any(|e| e.kind == "collision"));
+    // With separation on, the second steps aside until the first has gone, then shoots.
+    let r = simulate(
+        &small,
+        &plan,
+        &SimOptions {
+            separation: true,
+            ..o
+        },
+    )
+    .unwrap();
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed);
+    assert_eq!(r.viewpoints_visited().len(), 2);
 }
 
 /// Hovering draws the paper's 61.125 W: a drone that only takes off and lands spends about
@@ -134,7 +150,10 @@ fn survivors_take_over_a_failed_drones_viewpoints() {
     let r = simulate(&small, &plan, &o).unwrap();
     assert!(r.completed);
     assert!(r.collisions.is_empty(), "{:?}", r.collisions);
-    assert!(r.events.iter().any(|e| e.kind == "failure" && e.drone == 0));
+    assert!(r
+        .events
+        .iter()
+        .any(|e| e.kind == "failure" && e.drone == Some(0)));
     assert!(r.events.iter().any(|e| e.kind == "reroute"));
     let mut visited: Vec<usize> = r.captures.iter().map(|c| c.camera).collect();
     visited.sort_unstable();

@@ -340,8 +340,10 @@ pub struct SimulateArgs {
     pub scenario: PathBuf,
     /// Fleet size (overrides the scenario's).
     pub drones: Option<usize>,
-    /// Simulated time limit, s.
-    pub duration_s: f64,
+    /// Routes: the simulated time limit; moving targets: how long the fleet watches, s.
+    pub duration_s: Option<f64>,
+    /// Moving targets: time between replans, s.
+    pub replan_s: Option<f64>,
     /// Cruise speed (overrides the scenario's).
     pub speed_mps: Option<f64>,
     /// Seed of the routing search.
@@ -356,17 +358,31 @@ pub struct SimulateArgs {
     pub mcap: Option<PathBuf>,
 }
 
-/// `argus simulate`: plan, route, fly, summarise; record if asked.
-pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
-    if !(args.duration_s > 0.0 && args.duration_s.is_finite()) {
-        return Err(CliError::input(format!(
-            "--duration {}: expected a positive number of seconds",
-            args.duration_s
-        )));
+/// Time limit of a run that flies routes, s.
+pub const ROUTES_LIMIT_S: f64 = 3600.0;
+/// Longest default watch of moving targets, s.
+pub const WATCH_LIMIT_S: f64 = 600.0;
+/// Time a watch allows for flying home and landing, s.
+pub const HOMING_S: f64 = 600.0;
+/// Default time between replans, s.
+pub const REPLAN_S: f64 = 5.0;
+
+fn positive(flag: &str, v: Option<f64>) -> Result<(), CliError> {
+    match v {
+        Some(v) if !(v > 0.0 && v.is_finite()) => Err(CliError::input(format!(
+            "{flag} {v}: expected a positive number"
+        ))),
+        _ => Ok(()),
     }
+}
+
+/// `argus simulate`: plan, route, fly, summarise; record if asked. With moving targets:
+/// watch them, replanning as they move.
+pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
+    positive("--duration", args.duration_s)?;
+    positive("--replan", args.replan_s)?;
+    positive("--speed", args.speed_mps)?;
     let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
-    let started = Instant::now();
-    let (mut plan, ..) = run_planner(&scenario, Planner::Auto, &PlanOptions::default(), false)?;
     let mut fleet = match &scenario.fleet {
         Some(f) => f.clone(),
         None => Fleet {
@@ -379,11 +395,6 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         fleet.drones = k;
     }
     if let Some(v) = args.speed_mps {
-        if !(v > 0.0 && v.is_finite()) {
-            return Err(CliError::input(format!(
-                "--speed {v}: expected a positive speed"
-            )));
-        }
         fleet.speed_mps = v;
     }
     if fleet.drones == 0 {
@@ -396,10 +407,19 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
             fleet.drones
         )));
     }
-    let routing = crate::fleet::route_plan(&mut plan, &fleet, args.seed)?;
-    let planned_ms = started.elapsed().as_secs_f64() * 1e3;
+    if scenario.moving() && args.output.is_some() {
+        return Err(CliError::input(format!(
+            "-o: the targets of {} move, so no one plan is flown; the recording shows every replan",
+            args.scenario.display()
+        )));
+    }
+    if !scenario.moving() && args.replan_s.is_some() {
+        return Err(CliError::input(format!(
+            "--replan: {} has no tracks; nothing moves, so there is nothing to replan",
+            args.scenario.display()
+        )));
+    }
     let options = argus_sim::SimOptions {
-        duration_s: args.duration_s,
         speed_mps: fleet.speed_mps,
         yaw_rate: fleet.yaw_rate,
         altitude: fleet.altitude,
@@ -409,14 +429,39 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         vehicle: argus_sim::Vehicle::from_spec(&fleet.vehicle),
         ..Default::default()
     };
-    let flown = Instant::now();
-    // A progress bar on stderr (indicatif draws it only on a terminal).
-    let bar = ProgressBar::new(plan.cameras.len() as u64).with_style(
-        ProgressStyle::with_template("[{bar:30}] {pos}/{len} shots, {msg} simulated")
+    if scenario.moving() {
+        watch(args, &scenario, &fleet, options)
+    } else {
+        fly_routes(args, &scenario, &fleet, options)
+    }
+}
+
+/// A progress bar on stderr (indicatif draws it only on a terminal).
+fn sim_bar(template: &str) -> ProgressBar {
+    ProgressBar::new(1).with_style(
+        ProgressStyle::with_template(template)
             .expect("valid template")
             .progress_chars("## "),
-    );
-    let report = argus_sim::simulate_with_progress(&scenario, &plan, &options, |p| {
+    )
+}
+
+fn fly_routes(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    fleet: &Fleet,
+    options: argus_sim::SimOptions,
+) -> Result<Output, CliError> {
+    let started = Instant::now();
+    let (mut plan, ..) = run_planner(scenario, Planner::Auto, &PlanOptions::default(), false)?;
+    let routing = crate::fleet::route_plan(&mut plan, fleet, args.seed)?;
+    let planned_ms = started.elapsed().as_secs_f64() * 1e3;
+    let options = argus_sim::SimOptions {
+        duration_s: args.duration_s.unwrap_or(ROUTES_LIMIT_S),
+        ..options
+    };
+    let flown = Instant::now();
+    let bar = sim_bar("[{bar:30}] {pos}/{len} shots, {msg} simulated");
+    let report = argus_sim::simulate_with_progress(scenario, &plan, &options, |p| {
         bar.set_length(p.viewpoints as u64);
         bar.set_position(p.captures as u64);
         bar.set_message(format!("{:.0} s", p.t));
@@ -436,24 +481,17 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         ..Output::default()
     };
     out.stderr
-        .push_str(&sim_summary(&scenario, &plan, &report, wall));
+        .push_str(&sim_summary(scenario, &plan, &report, wall));
     if let Some(recording) = &args.recording {
         out.stderr.push_str(&record(
             recording,
-            &scenario,
+            scenario,
             &plan,
             Some(fleet.depot),
-            |rec| rec.simulation(&scenario, &plan, &report),
+            |rec| rec.simulation(scenario, &plan, &report),
         )?);
     }
-    if let Some(path) = &args.mcap {
-        crate::mcap::write(path, &scenario, &report)?;
-        out.stderr
-            .push_str(&format!("mcap: wrote {}\n", path.display()));
-    }
-    if let Some(path) = &args.output {
-        write_or_print(Some(path), to_json(&plan), &mut out)?;
-    }
+    finish_sim(args, scenario, &report, Some(&plan), &mut out)?;
     let ok = report.completed
         && report.collisions.is_empty()
         && report.viewpoints_visited().len() == plan.cameras.len();
@@ -461,31 +499,132 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     Ok(out)
 }
 
-/// The end-of-run summary: viewpoints, targets, collisions, energy, tracking, speed.
+/// Moving targets: watch them with the fleet, replanning every `--replan` seconds.
+fn watch(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    fleet: &Fleet,
+    options: argus_sim::SimOptions,
+) -> Result<Output, CliError> {
+    let until_s = args
+        .duration_s
+        .unwrap_or_else(|| scenario.tracks_end().clamp(1.0, WATCH_LIMIT_S));
+    let replan_s = args.replan_s.unwrap_or(REPLAN_S);
+    let watching = argus_sim::Surveillance {
+        replan_s,
+        until_s,
+        planner: &argus_sim::surveil::default_planner,
+    };
+    let options = argus_sim::SimOptions {
+        duration_s: until_s + HOMING_S,
+        ..options
+    };
+    let flown = Instant::now();
+    let bar = sim_bar("[{bar:30}] {pos}/{len} s watched, {msg}");
+    bar.set_length(until_s.ceil() as u64);
+    let targets = scenario.targets.len();
+    let report = argus_sim::surveil(scenario, fleet.drones, &options, &watching, |p| {
+        bar.set_position(p.t.min(until_s) as u64);
+        bar.set_message(format!("{} of {targets} targets covered", p.covered));
+    })
+    .map_err(CliError::input)?;
+    bar.finish_and_clear();
+    let wall = flown.elapsed().as_secs_f64();
+    let mut out = Output {
+        stderr: format!(
+            "watch: {} drones over {} moving of {} targets for {:.0} s, replanning every {} s ({} replans)\n",
+            fleet.drones,
+            scenario.tracks.len(),
+            targets,
+            until_s,
+            replan_s,
+            report.replans.len()
+        ),
+        ..Output::default()
+    };
+    out.stderr.push_str(&watch_summary(&report, until_s, wall));
+    if let Some(recording) = &args.recording {
+        let t0 = Instant::now();
+        let rec = Recording::open(&recording.0, &scenario.name, recording.1)?;
+        rec.scenario(scenario, None)?;
+        rec.depot(fleet.depot)?;
+        rec.watch(scenario, &report)?;
+        rec.finish()?;
+        out.stderr.push_str(&format!(
+            "recording: {} in {:.1} ms\n",
+            describe(&recording.0),
+            t0.elapsed().as_secs_f64() * 1e3
+        ));
+    }
+    finish_sim(args, scenario, &report, None, &mut out)?;
+    out.code = if report.completed && report.collisions.is_empty() {
+        0
+    } else {
+        1
+    };
+    Ok(out)
+}
+
+/// The MCAP file and the plan file, when asked for.
+fn finish_sim(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    report: &argus_sim::SimReport,
+    plan: Option<&Plan>,
+    out: &mut Output,
+) -> Result<(), CliError> {
+    if let Some(path) = &args.mcap {
+        crate::mcap::write(path, scenario, report)?;
+        out.stderr
+            .push_str(&format!("mcap: wrote {}\n", path.display()));
+    }
+    if let (Some(path), Some(plan)) = (&args.output, plan) {
+        write_or_print(Some(path), to_json(plan), out)?;
+    }
+    Ok(())
+}
+
+/// The end of a watch: coverage over time, replans and handovers, and what every run reports.
+fn watch_summary(r: &argus_sim::SimReport, until_s: f64, wall_s: f64) -> String {
+    let percent = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{:.1} %", f * 100.0));
+    let mut text = run_summary(r, wall_s);
+    let settled = r.settled_at();
+    let lowest = r
+        .coverage
+        .iter()
+        .filter(|c| settled.is_some_and(|s| c.t >= s) && c.t <= until_s)
+        .map(|c| c.covered.len())
+        .min();
+    text.push_str(&format!(
+        "coverage of the {} targets over the watch: {} on average; {} from {} on (every drone sent out had arrived){}\n",
+        r.targets,
+        percent(r.coverage_fraction(0.0, until_s)),
+        percent(settled.and_then(|s| r.coverage_fraction(s, until_s))),
+        settled.map_or("—".into(), |s| format!("{s:.1} s")),
+        lowest.map_or(String::new(), |l| format!(", {l} at the lowest"))
+    ));
+    let handovers = r.events.iter().filter(|e| e.kind == "handover").count();
+    text.push_str(&format!(
+        "replans: {}; handovers: {handovers}\n",
+        r.replans.len()
+    ));
+    text
+}
+
+/// The end of a run that flew routes: viewpoints, targets, position error at capture, energy
+/// against the Table 2 estimate, and what every run reports.
 fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64) -> String {
-    let mut text = format!(
-        "simulated {:.1} s in {:.2} s ({:.0}× real time){}\n",
-        r.duration_s,
-        wall_s,
-        r.duration_s / wall_s.max(1e-9),
-        if r.completed {
-            ""
-        } else {
-            ": time ran out before every drone landed"
-        }
-    );
+    let mut text = run_summary(r, wall_s);
     let coverable = s.targets.len() - plan.uncoverable.len();
     text.push_str(&format!(
-        "viewpoints visited: {} of {}; targets captured (checked from the actual poses): {} of {}; collisions: {}\n",
+        "viewpoints visited: {} of {}; targets captured (checked from the actual poses): {} of {}\n",
         r.viewpoints_visited().len(),
         plan.cameras.len(),
         r.captured().len(),
         coverable,
-        r.collisions.len()
     ));
-    let (rms, max) = r.tracking_error_m();
     text.push_str(&format!(
-        "position error at capture: {:.3} m RMS; tracking error in flight: {rms:.2} m RMS, {max:.2} m at most\n",
+        "position error at capture: {:.3} m RMS\n",
         r.position_rms_m()
     ));
     for (k, e) in r.energy_j.iter().enumerate() {
@@ -497,6 +636,28 @@ fn sim_summary(s: &Scenario, plan: &Plan, r: &argus_sim::SimReport, wall_s: f64)
             table
         ));
     }
+    text
+}
+
+/// What every run reports: simulated time and speed, collisions, tracking error, failures.
+fn run_summary(r: &argus_sim::SimReport, wall_s: f64) -> String {
+    let mut text = format!(
+        "simulated {:.1} s in {:.2} s ({:.0}× real time){}\n",
+        r.duration_s,
+        wall_s,
+        r.duration_s / wall_s.max(1e-9),
+        if r.completed {
+            ""
+        } else {
+            ": time ran out before every drone landed"
+        }
+    );
+    let (rms, max) = r.tracking_error_m();
+    text.push_str(&format!(
+        "collisions: {}; tracking error in flight: {rms:.2} m RMS, {max:.2} m at most; energy: {:.0} J in all\n",
+        r.collisions.len(),
+        r.energy_j.iter().sum::<f64>()
+    ));
     for e in r
         .events
         .iter()

@@ -95,8 +95,12 @@ enum Command {
     },
     /// Plan, route a fleet, and fly it in a physics simulation (rapier3d quadrotors); every
     /// shot is checked with the coverage predicate from the pose the drone actually had.
+    /// When the scenario's targets move (`tracks`), the fleet watches them instead: it
+    /// replans every --replan seconds on where they are, hands configurations over to the
+    /// drones with the least travel (Hungarian assignment), tracks locally in between, and
+    /// reports the fraction of targets covered over time.
     #[command(
-        after_help = "Example:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  rerun plaza-sim.rrd"
+        after_help = "Examples:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  argus simulate datasets/plaza-walk.json --replan 5 --rrd walk.rrd\n  rerun plaza-sim.rrd"
     )]
     Simulate {
         /// Scenario file (argus-scenario/1 JSON).
@@ -105,9 +109,14 @@ enum Command {
         /// scenario's, else 3].
         #[arg(long, value_name = "K")]
         drones: Option<usize>,
-        /// Stop after this much simulated time, seconds.
-        #[arg(long, default_value_t = 3600.0, value_name = "S")]
-        duration: f64,
+        /// Routes: stop after this much simulated time [default: 3600]. Moving targets: watch
+        /// this long, then fly home [default: until the last target stops, at most 600];
+        /// seconds.
+        #[arg(long, value_name = "S")]
+        duration: Option<f64>,
+        /// Moving targets: replan every S seconds on where the targets are [default: 5].
+        #[arg(long, value_name = "S")]
+        replan: Option<f64>,
         /// Cruise speed, m/s [default: the scenario's fleet.speed_mps, else 1, the speed of
         /// the paper's Table 2 energy figures].
         #[arg(long, value_name = "M/S")]
@@ -416,6 +425,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             scenario,
             drones,
             duration,
+            replan,
             speed,
             seed,
             output,
@@ -428,6 +438,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             scenario,
             drones,
             duration_s: duration,
+            replan_s: replan,
             speed_mps: speed,
             seed,
             output,

@@ -2,9 +2,12 @@
 //! opens such files directly: FrameTransform becomes Transform3D, Log becomes TextLog).
 //!
 //! ```text
-//! /tf        FrameTransform   world → d<k> every sample; world → <target id> once, at t = 0
-//! /scene     SceneUpdate      obstacles and targets as line outlines, once, at t = 0
-//! /events    Log              take-off, arrive, capture, land, collision, failure, reroute
+//! /tf        FrameTransform   world → d<k> every sample; world → <target id> at t = 0 (moving
+//!                             targets: 10 times a second)
+//! /scene     SceneUpdate      obstacles (in world) and targets (in their own frames) as line
+//!                             outlines, once, at t = 0
+//! /events    Log              take-off, arrive, capture, land, collision, failure, reroute,
+//!                             replan, handover (name: the drone, or `fleet`)
 //! ```
 //!
 //! Log times are simulated time in nanoseconds from 0.
@@ -17,7 +20,7 @@ use foxglove::messages::{
     SceneEntity, SceneUpdate, Timestamp, Vector3,
 };
 use foxglove::{ChannelBuilder, Context, McapWriter};
-use glam::DVec3;
+use glam::{DQuat, DVec3};
 use std::path::Path;
 
 /// Topic of the transforms.
@@ -92,23 +95,43 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
     let events = ChannelBuilder::new(EVENTS).context(&ctx).build::<Log>();
 
     let mut entities = Vec::new();
-    for t in &s.targets {
+    // A target's frame sits at its centre, turned by how far it has turned since t = 0; its
+    // outline is drawn in that frame, so that it moves with it.
+    let motion_times: Vec<f64> = (0..=(r.duration_s * 10.0).ceil() as usize)
+        .map(|i| i as f64 * 0.1)
+        .collect();
+    for (i, t) in s.targets.iter().enumerate() {
         let centre = t.midpoint().extend((t.base + t.top()) * 0.5);
-        tf.log_with_time(
-            &FrameTransform {
-                timestamp: stamp(0.0),
-                parent_frame_id: "world".into(),
-                child_frame_id: t.id.clone(),
-                translation: vector(centre),
-                rotation: Some(Quaternion {
-                    x: 0.0,
-                    y: 0.0,
-                    z: 0.0,
-                    w: 1.0,
-                }),
-            },
-            0u64,
-        );
+        let track = s.tracks.iter().find(|k| k.target == i);
+        let times = if track.is_some() {
+            &motion_times[..]
+        } else {
+            &[0.0][..]
+        };
+        for &time in times {
+            let (at, turn) = track.map_or((centre, DQuat::IDENTITY), |k| {
+                let (at, heading) = k.pose_at(time);
+                (
+                    at.extend(centre.z),
+                    DQuat::from_rotation_z(heading - t.pose.to_angle()),
+                )
+            });
+            tf.log_with_time(
+                &FrameTransform {
+                    timestamp: stamp(time),
+                    parent_frame_id: "world".into(),
+                    child_frame_id: t.id.clone(),
+                    translation: vector(at),
+                    rotation: Some(Quaternion {
+                        x: turn.x,
+                        y: turn.y,
+                        z: turn.z,
+                        w: turn.w,
+                    }),
+                },
+                nanos(time),
+            );
+        }
         let (z0, z1) = (t.base, t.top());
         let corners = [
             t.a.extend(z0),
@@ -116,10 +139,11 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
             t.b.extend(z1),
             t.a.extend(z1),
             t.a.extend(z0),
-        ];
+        ]
+        .map(|p| p - centre);
         entities.push(SceneEntity {
             timestamp: stamp(0.0),
-            frame_id: "world".into(),
+            frame_id: t.id.clone(),
             id: format!("target/{}", t.id),
             lines: vec![outline(corners, [0.2, 0.8, 0.35])],
             ..Default::default()
@@ -196,7 +220,7 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
                 timestamp: stamp(e.t),
                 level: level as i32,
                 message: format!("{}: {}", e.kind, e.text),
-                name: format!("d{}", e.drone + 1),
+                name: e.drone.map_or("fleet".into(), |k| format!("d{}", k + 1)),
                 ..Default::default()
             },
             nanos(e.t),

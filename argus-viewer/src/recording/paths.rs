@@ -21,6 +21,11 @@
 //! world/drones/<d>/velocity     velocity arrow
 //! world/drones/<d>/setpoint     the controller's commanded position
 //! world/targets/<id>/captured   marker from the first shot that covered it (sim_time)
+//! world/targets/<id>            moving targets: their motion, a Transform3D (sim_time)
+//! world/targets/<id>/now        marker: covered by some drone now or not (sim_time colour)
+//! world/watch/cameras           moving targets: the configurations of the latest replan,
+//!                               labelled with the drone sent (sim_time)
+//! coverage                      fraction of the targets covered now (sim_time)
 //! drones/<d>/thrust/r0…r3       rotor thrusts, N
 //! drones/<d>/energy_j           energy spent, J
 //! drones/<d>/tracking_error_m   distance from the setpoint, m
@@ -47,6 +52,10 @@ pub const UNCOVERED: &str = "planner/uncovered";
 pub const DEPOT: &str = "world/depot";
 /// Mission events of a simulation.
 pub const EVENTS: &str = "events";
+/// Fraction of the targets covered now.
+pub const COVERAGE: &str = "coverage";
+/// The configurations of the latest replan.
+pub const WATCH_CAMERAS: &str = "world/watch/cameras";
 
 /// `world/drones/<drone>`.
 pub fn drone(id: &str) -> String {

@@ -9,6 +9,19 @@ use glam::DVec2;
 use std::fmt::Write as _;
 
 impl Recording {
+    /// Log the fleet's depot, static.
+    pub fn depot(&self, depot: glam::DVec3) -> Result<(), CliError> {
+        let d = [depot.x as f32, depot.y as f32, depot.z as f32];
+        self.stream()
+            .log_static(
+                paths::DEPOT,
+                &rerun::Points3D::new([d])
+                    .with_radii([rerun::Radius::new_ui_points(8.0)])
+                    .with_labels(["depot"]),
+            )
+            .map_err(log_err)
+    }
+
     /// Log the plan's cameras, routes and a statistics document, static.
     pub fn plan(
         &self,
@@ -62,14 +75,8 @@ impl Recording {
             .map_err(log_err)?;
         }
         if let Some(depot) = depot {
+            self.depot(depot)?;
             let d = [depot.x as f32, depot.y as f32, depot.z as f32];
-            rec.log_static(
-                paths::DEPOT,
-                &rerun::Points3D::new([d])
-                    .with_radii([rerun::Radius::new_ui_points(8.0)])
-                    .with_labels(["depot"]),
-            )
-            .map_err(log_err)?;
             for (k, r) in plan.routes.iter().enumerate() {
                 let mut pts = vec![d];
                 for id in &r.cameras {

@@ -1,5 +1,7 @@
 //! A simulation run on the `sim_time` timeline: per drone its pose, velocity, setpoint, rotor
-//! thrusts, energy and camera; per target whether it has been captured; the event log.
+//! thrusts, energy and camera; per target whether it has been captured and whether it is
+//! covered now, and how it moves; the fraction covered now; the configurations of every
+//! replan; the event log.
 
 use super::{log_err, paths, style, Recording};
 use crate::CliError;
@@ -21,9 +23,172 @@ fn quat(q: DQuat) -> rerun::Quaternion {
 }
 
 impl Recording {
-    /// Log the run: time series in columns (one chunk per entity and component), events and
-    /// captures as they happened.
+    /// Log a run that flew routes: time series in columns (one chunk per entity and
+    /// component), events and captures as they happened.
     pub fn simulation(&self, s: &Scenario, plan: &Plan, r: &SimReport) -> Result<(), CliError> {
+        self.fleet(s, r)?;
+        let rec = self.stream();
+        // A marker on each target from the first shot, from the actual pose, that covers it.
+        let mut seen = vec![false; s.targets.len()];
+        for c in &r.captures {
+            rec.set_duration_secs(SIM_TIME, c.t);
+            for &t in &c.covered {
+                if std::mem::replace(&mut seen[t], true) {
+                    continue;
+                }
+                let target = &s.targets[t];
+                rec.log(
+                    format!("{}/captured", paths::target(&target.id)),
+                    &rerun::Points3D::new([f32s(centre(target))])
+                        .with_colors([style::COVERED])
+                        .with_radii([rerun::Radius::new_ui_points(8.0)])
+                        .with_labels([format!("captured by {}", plan.cameras[c.camera].id)]),
+                )
+                .map_err(log_err)?;
+            }
+        }
+        rec.reset_time();
+        Ok(())
+    }
+
+    /// Log a watch of moving targets: what every run has, and the configurations of every
+    /// replan, labelled with the drone sent to each.
+    pub fn watch(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+        self.fleet(s, r)?;
+        let rec = self.stream();
+        for replan in &r.replans {
+            rec.set_duration_secs(SIM_TIME, replan.t);
+            let sent: Vec<(usize, &argus_sim::surveil::Offer)> = replan
+                .assigned
+                .iter()
+                .enumerate()
+                .filter_map(|(k, a)| a.as_ref().map(|a| (k, a)))
+                .collect();
+            rec.log(
+                paths::WATCH_CAMERAS,
+                &rerun::Points3D::new(sent.iter().map(|(_, a)| f32s(a.position)))
+                    .with_colors([style::CAMERA])
+                    .with_radii([rerun::Radius::new_ui_points(6.0)])
+                    .with_labels(sent.iter().map(|(k, a)| {
+                        format!(
+                            "d{}{}: {} targets",
+                            k + 1,
+                            if a.holder == Some(*k) { " keeps" } else { "" },
+                            a.covers.len()
+                        )
+                    })),
+            )
+            .map_err(log_err)?;
+        }
+        rec.reset_time();
+        Ok(())
+    }
+
+    /// What every run logs: the drones, the events, what is covered now, how targets move.
+    fn fleet(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+        self.drones(s, r)?;
+        self.coverage(s, r)?;
+        if s.moving() {
+            self.motion(s, r)?;
+        }
+        let rec = self.stream();
+        for e in &r.events {
+            rec.set_duration_secs(SIM_TIME, e.t);
+            let level = if e.kind == "collision" {
+                rerun::TextLogLevel::ERROR
+            } else {
+                rerun::TextLogLevel::INFO
+            };
+            rec.log(
+                paths::EVENTS,
+                &rerun::TextLog::new(format!("{}: {}", e.kind, e.text)).with_level(level),
+            )
+            .map_err(log_err)?;
+        }
+        rec.reset_time();
+        Ok(())
+    }
+
+    /// Per target a marker coloured by whether some drone covers it now (logged when that
+    /// changes), and the fraction of targets covered now.
+    fn coverage(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+        let rec = self.stream();
+        for (i, target) in s.targets.iter().enumerate() {
+            let path = format!("{}/now", paths::target(&target.id));
+            rec.log_static(
+                path.as_str(),
+                &rerun::Points3D::new([f32s(centre(target) + DVec3::Z * 0.3)])
+                    .with_radii([rerun::Radius::new_ui_points(5.0)]),
+            )
+            .map_err(log_err)?;
+            let mut changes: Vec<(f64, bool)> = Vec::new();
+            for c in &r.coverage {
+                let now = c.covered.binary_search(&i).is_ok();
+                if changes.last().is_none_or(|&(_, was)| was != now) {
+                    changes.push((c.t, now));
+                }
+            }
+            let colors =
+                rerun::Points3D::update_fields().with_colors(changes.iter().map(|&(_, c)| {
+                    if c {
+                        style::COVERED
+                    } else {
+                        style::NOT_COVERED
+                    }
+                }));
+            send(
+                rec,
+                path.as_str(),
+                TimeColumn::new_duration_secs(SIM_TIME, changes.iter().map(|c| c.0)),
+                colors.columns_of_unit_batches(),
+            )?;
+        }
+        let fraction = rerun::Scalars::new(
+            r.coverage
+                .iter()
+                .map(|c| c.covered.len() as f64 / r.targets.max(1) as f64),
+        );
+        send(
+            rec,
+            paths::COVERAGE,
+            TimeColumn::new_duration_secs(SIM_TIME, r.coverage.iter().map(|c| c.t)),
+            fraction.columns_of_unit_batches(),
+        )
+    }
+
+    /// Moving targets: a transform per target, 10 times a simulated second, that carries its
+    /// outline (logged where it stood at t = 0) to where its track puts it.
+    fn motion(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+        let rec = self.stream();
+        let times: Vec<f64> = (0..=(r.duration_s * 10.0).ceil() as usize)
+            .map(|i| i as f64 * 0.1)
+            .collect();
+        for track in &s.tracks {
+            let target = &s.targets[track.target];
+            let (m0, h0) = (target.midpoint(), target.pose.to_angle());
+            let poses: Vec<(DVec3, DQuat)> = times
+                .iter()
+                .map(|&t| {
+                    let (at, heading) = track.pose_at(t);
+                    let turn = DQuat::from_rotation_z(heading - h0);
+                    (at.extend(0.0) - turn * m0.extend(0.0), turn)
+                })
+                .collect();
+            let pose = rerun::Transform3D::update_fields()
+                .with_many_translation(poses.iter().map(|p| f32s(p.0)))
+                .with_many_quaternion(poses.iter().map(|p| quat(p.1)));
+            send(
+                rec,
+                paths::target(&target.id).as_str(),
+                TimeColumn::new_duration_secs(SIM_TIME, times.iter().copied()),
+                pose.columns_of_unit_batches(),
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Per drone: pose, camera, velocity, setpoint, thrusts, energy, tracking error.
+    fn drones(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
         let rec = self.stream();
         let cam = &s.camera;
         let aspect = if s.is_3d() {
@@ -129,42 +294,13 @@ impl Recording {
                 error.columns_of_unit_batches(),
             )?;
         }
-        for e in &r.events {
-            rec.set_duration_secs(SIM_TIME, e.t);
-            let level = if e.kind == "collision" {
-                rerun::TextLogLevel::ERROR
-            } else {
-                rerun::TextLogLevel::INFO
-            };
-            rec.log(
-                paths::EVENTS,
-                &rerun::TextLog::new(format!("{}: {}", e.kind, e.text)).with_level(level),
-            )
-            .map_err(log_err)?;
-        }
-        // A marker on each target from the first shot, from the actual pose, that covers it.
-        let mut seen = vec![false; s.targets.len()];
-        for c in &r.captures {
-            rec.set_duration_secs(SIM_TIME, c.t);
-            for &t in &c.covered {
-                if std::mem::replace(&mut seen[t], true) {
-                    continue;
-                }
-                let target = &s.targets[t];
-                let centre = target.midpoint().extend((target.base + target.top()) * 0.5);
-                rec.log(
-                    format!("{}/captured", paths::target(&target.id)),
-                    &rerun::Points3D::new([f32s(centre)])
-                        .with_colors([style::COVERED])
-                        .with_radii([rerun::Radius::new_ui_points(8.0)])
-                        .with_labels([format!("captured by {}", plan.cameras[c.camera].id)]),
-                )
-                .map_err(log_err)?;
-            }
-        }
-        rec.reset_time();
         Ok(())
     }
+}
+
+/// The middle of a target's rectangle (its midpoint in 2D).
+fn centre(t: &argus_core::Target) -> DVec3 {
+    t.midpoint().extend((t.base + t.top()) * 0.5)
 }
 
 /// One archetype's columns on the `sim_time` column `times`.

@@ -54,6 +54,9 @@ pub fn blueprint(simulation: bool) -> Blueprint {
                 Spatial3DView::new("Scene").with_origin("/").into(),
                 Vertical::new([
                     TimeSeriesView::new("Drones").with_origin("drones").into(),
+                    TimeSeriesView::new("Targets covered now (fraction)")
+                        .with_origin(paths::COVERAGE)
+                        .into(),
                     TextLogView::new("Events").with_origin(paths::EVENTS).into(),
                     TextDocumentView::new("Statistics")
                         .with_origin(paths::STATS)

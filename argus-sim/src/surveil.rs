@@ -1,0 +1,440 @@
+//! Watching moving targets (paper §5 and §8.4): every `replan_s` the planner runs on where the
+//! targets are now; one configuration per drone is chosen greedily to cover the most targets,
+//! among the new plan's cameras and the configurations the drones hold or fly to (followed to
+//! where the targets are now; they count [`HOLD_BONUS`] more, so a drone is only moved for a
+//! clearly better view: moving costs the coverage it gives while in transit); the drones are matched to the chosen configurations
+//! with the least total travel (the Hungarian algorithm of [`argus_mtsp::assign`]; a target
+//! whose drone changes is handed over). Between replans each drone keeps its targets in view
+//! on its own ([`Watch::follow`]): it moves and turns with them as if they were one rigid
+//! group (up to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks
+//! at their centre.
+
+use crate::mission::{path, MissionError, Task, CLEARANCE_M};
+use argus_core::file::SetSystem;
+use argus_core::geometry::{normalize_signed, point_segment_distance, segments_intersect, Segment};
+use argus_core::Scenario;
+use glam::{DVec2, DVec3};
+
+/// How far a drone shifts from its configuration on its own to follow its targets, m.
+pub const TRACK_RADIUS_M: f64 = 6.0;
+
+/// How much more the configuration a drone holds or flies to is worth than a new one covering
+/// as many targets not yet covered: a new one must cover `1 + HOLD_BONUS` times as many.
+pub const HOLD_BONUS: f64 = 1.0;
+
+/// A new configuration within this distance of a drone, with a clear straight way there, is
+/// reached by sliding across at its altitude; farther ones by the climb-over path in the
+/// drone's cruise layer (which keeps transits of different drones apart), m.
+pub const SLIDE_M: f64 = 8.0;
+
+/// The planner run at each replan: a scenario in, the configurations to choose from out (its
+/// set system), each of which covers what it says by the coverage predicate.
+pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, String> + Sync;
+
+/// The default planner's configurations: those of BCPF sampling and the angular sweep in 2D,
+/// on a camera narrowed by [`argus_3d::Margin`]'s default (so that a drone a few centimetres
+/// off still covers what it was sent for; the claims hold for the real camera too), and those
+/// of the slice planner, which has that margin already, in 3D.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
+/// let sets = argus_sim::surveil::default_planner(&s).unwrap();
+/// let coverage = argus_core::Coverage::new(&s);
+/// for c in &sets.configurations {
+///     let pose = argus_core::CameraPose {
+///         position: glam::DVec2::from(c.position.xy),
+///         heading: c.heading_deg.to_radians(),
+///     };
+///     for id in &c.covers {
+///         assert!(coverage.check(&pose, s.target_index(id).unwrap()).is_ok());
+///     }
+/// }
+/// ```
+pub fn default_planner(s: &Scenario) -> Result<SetSystem, String> {
+    if s.is_3d() {
+        argus_3d::plan_with_set_system(s, &argus_3d::Options::default())
+            .map(|(_, sets)| sets)
+            .map_err(|e| e.to_string())
+    } else {
+        let narrowed = Scenario {
+            camera: argus_3d::Margin::default().narrow(&s.camera),
+            ..s.clone()
+        };
+        let (_, trace) = argus_core::plan_traced(&narrowed, &argus_core::PlanOptions::default())
+            .map_err(|e| e.to_string())?;
+        Ok(SetSystem::planar(s, &trace.set_system))
+    }
+}
+
+/// How to watch moving targets.
+#[derive(Clone, Copy)]
+pub struct Surveillance<'a> {
+    /// Time between replans, s (> 0).
+    pub replan_s: f64,
+    /// How long the fleet watches, s; then every drone flies home and lands.
+    pub until_s: f64,
+    /// The planner run at each replan.
+    pub planner: &'a Planner,
+}
+
+impl std::fmt::Debug for Surveillance<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Surveillance")
+            .field("replan_s", &self.replan_s)
+            .field("until_s", &self.until_s)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A configuration a drone holds, and the targets it keeps in view there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Watch {
+    /// The configuration of the set system of the replan that made it (`None`: a view the
+    /// drone kept).
+    pub camera: Option<usize>,
+    /// The configuration's position, m.
+    pub position: DVec3,
+    /// Its pan, radians.
+    pub yaw: f64,
+    /// Its gimbal tilt, radians.
+    pub tilt: f64,
+    /// The targets it covers (indices).
+    pub targets: Vec<usize>,
+    /// Their midpoints and headings (radians) when it was planned.
+    pub anchors: Vec<(DVec2, f64)>,
+}
+
+impl Watch {
+    /// Where to hold and which way to look now that the targets are where `now` puts them.
+    /// The ideal is the configuration carried along with its targets as one rigid group:
+    /// turned about their centre by their mean turn and moved with the centre. The drone goes
+    /// there when that is within [`TRACK_RADIUS_M`] and the straight way is clear (else as
+    /// far along as [`TRACK_RADIUS_M`] allows, or not at all), and looks at the centre as the
+    /// ideal would.
+    ///
+    /// ```
+    /// use argus_sim::surveil::Watch;
+    /// use glam::{DVec2, DVec3};
+    /// let mut s = argus_core::file::parse_scenario(r#"{"format": "argus-scenario/1",
+    ///     "camera": {"aov_deg": 60, "r_max": 10},
+    ///     "targets": [{"id": "t", "a": [0, -0.5], "b": [0, 0.5], "facing": [1, 0]}]}"#,
+    ///     "s.json", "s").unwrap();
+    /// // A camera 5 m in front of the target, looking back at it.
+    /// let w = Watch { camera: None, position: DVec3::new(5.0, 0.0, 2.0), yaw: std::f64::consts::PI,
+    ///     tilt: 0.0, targets: vec![0], anchors: vec![(DVec2::ZERO, 0.0)] };
+    /// // The target turns 30° to the left: the camera goes round with it.
+    /// s.targets[0] = s.targets[0].moved(DVec2::ZERO, 30f64.to_radians());
+    /// let (at, yaw) = w.follow(&s);
+    /// assert!((at.truncate() - DVec2::from_angle(30f64.to_radians()) * 5.0).length() < 1e-9);
+    /// assert!((yaw - (-150f64).to_radians()).abs() < 1e-9); // 210°, in (−180°, 180°]
+    /// ```
+    pub fn follow(&self, now: &Scenario) -> (DVec3, f64) {
+        let n = self.targets.len();
+        if n == 0 {
+            return (self.position, self.yaw);
+        }
+        let centre = |v: &mut dyn Iterator<Item = DVec2>| v.sum::<DVec2>() / n as f64;
+        let was = centre(&mut self.anchors.iter().map(|a| a.0));
+        let is = centre(&mut self.targets.iter().map(|&t| now.targets[t].midpoint()));
+        // The mean turn, as the direction of the mean of unit turns.
+        let turn = self
+            .targets
+            .iter()
+            .zip(&self.anchors)
+            .map(|(&t, a)| DVec2::from_angle(now.targets[t].pose.to_angle() - a.1))
+            .sum::<DVec2>();
+        let turn = if turn.length() > 1e-9 {
+            turn.to_angle()
+        } else {
+            0.0
+        };
+        let home = self.position.truncate();
+        let ideal = is + DVec2::from_angle(turn).rotate(home - was);
+        let mut at = home + (ideal - home).clamp_length_max(TRACK_RADIUS_M);
+        if !clear(now, home, at, self.position.z) {
+            at = home;
+        }
+        // Look at the centre as the ideal pose would.
+        let ideal_yaw = self.yaw + turn;
+        let (from_ideal, from_here) = (is - ideal, is - at);
+        let yaw = if from_ideal.length() > 0.5 && from_here.length() > 0.5 {
+            ideal_yaw + normalize_signed(from_here.to_angle() - from_ideal.to_angle())
+        } else {
+            ideal_yaw
+        };
+        (at.extend(self.position.z), normalize_signed(yaw))
+    }
+}
+
+/// Whether a drone can move straight from `a` to `b` at altitude `z`: nothing within
+/// [`CLEARANCE_M`] of the way reaches up to `z − CLEARANCE_M`.
+pub fn clear(s: &Scenario, a: DVec2, b: DVec2, z: f64) -> bool {
+    let way = Segment::new(a, b);
+    let near = |e: &Segment| {
+        segments_intersect(&way, e)
+            || point_segment_distance(e.a, &way) < CLEARANCE_M
+            || point_segment_distance(e.b, &way) < CLEARANCE_M
+            || point_segment_distance(a, e) < CLEARANCE_M
+            || point_segment_distance(b, e) < CLEARANCE_M
+    };
+    let low = |top: Option<f64>| top.is_some_and(|h| h + CLEARANCE_M <= z);
+    s.obstacles.iter().all(|o| {
+        low(o.height)
+            || !(o.edges().any(|e| near(&e))
+                || o.closed && argus_core::geometry::winding_number(&o.points, b) != 0)
+    }) && s
+        .targets
+        .iter()
+        .all(|t| low(Some(t.top())) || !near(&t.segment()))
+}
+
+/// A configuration a drone can be sent to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Offer {
+    /// The configuration of the replan's set system it is (`None`: a drone's own view, not
+    /// from this replan).
+    pub camera: Option<usize>,
+    /// The drone that holds it or flies to it now.
+    pub holder: Option<usize>,
+    /// Where, m.
+    pub position: DVec3,
+    /// Pan, radians.
+    pub yaw: f64,
+    /// Gimbal tilt, radians.
+    pub tilt: f64,
+    /// The targets it fully covers (indices, ascending).
+    pub covers: Vec<usize>,
+}
+
+impl Offer {
+    /// The watch that holds this configuration, anchored on the targets' poses in `now`.
+    pub fn watch(&self, now: &Scenario) -> Watch {
+        Watch {
+            camera: self.camera,
+            position: self.position,
+            yaw: self.yaw,
+            tilt: self.tilt,
+            anchors: self
+                .covers
+                .iter()
+                .map(|&t| (now.targets[t].midpoint(), now.targets[t].pose.to_angle()))
+                .collect(),
+            targets: self.covers.clone(),
+        }
+    }
+}
+
+/// The configurations of `sets`, 2D ones at `altitude`, leaving out those a drone cannot
+/// hold: within [`CLEARANCE_M`] of something as tall ([`clear`]); the planner's poses are
+/// points, a drone is not.
+pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
+    let index: std::collections::HashMap<&str, usize> = now
+        .targets
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.id.as_str(), i))
+        .collect();
+    sets.configurations
+        .iter()
+        .enumerate()
+        .filter(|(_, cam)| {
+            let p = cam.position.with_altitude(altitude);
+            clear(now, p.truncate(), p.truncate(), p.z)
+        })
+        .map(|(c, cam)| {
+            let mut covers: Vec<usize> = cam
+                .covers
+                .iter()
+                .filter_map(|id| index.get(id.as_str()).copied())
+                .collect();
+            covers.sort_unstable();
+            Offer {
+                camera: Some(c),
+                holder: None,
+                position: cam.position.with_altitude(altitude),
+                yaw: cam.heading_deg.to_radians(),
+                tilt: cam.tilt_deg.unwrap_or(0.0).to_radians(),
+                covers,
+            }
+        })
+        .collect()
+}
+
+/// Up to `k` of `offers`, chosen greedily to cover the most targets, a held view's gain
+/// counting [`HOLD_BONUS`] more; ties go to the earlier offer. Indices, ascending.
+pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
+    let mut covered = vec![false; targets];
+    let mut chosen: Vec<usize> = Vec::new();
+    while chosen.len() < k {
+        let value = |o: &Offer| {
+            let gain = o.covers.iter().filter(|&&t| !covered[t]).count() as f64;
+            if o.holder.is_some() {
+                gain * (1.0 + HOLD_BONUS)
+            } else {
+                gain
+            }
+        };
+        let best = (0..offers.len())
+            .filter(|c| !chosen.contains(c))
+            .map(|c| (c, value(&offers[c])))
+            .filter(|&(_, v)| v > 0.0)
+            .fold(None, |best: Option<(usize, f64)>, (c, v)| match best {
+                Some((_, bv)) if bv >= v => best,
+                _ => Some((c, v)),
+            });
+        let Some((best, _)) = best else { break };
+        for &t in &offers[best].covers {
+            covered[t] = true;
+        }
+        chosen.push(best);
+    }
+    chosen.sort_unstable();
+    chosen
+}
+
+/// The tasks that take a drone from `from` to `w` and hold it there: straight across when
+/// the way is clear ([`way`]), a climb-over path otherwise.
+pub fn tasks_to(
+    now: &Scenario,
+    from: DVec3,
+    w: Watch,
+    layer: (usize, usize),
+) -> Result<Vec<Task>, MissionError> {
+    let points = way(now, from, w.position, layer)?;
+    let mut tasks = Vec::new();
+    if points.len() > 1
+        || points
+            .first()
+            .is_some_and(|p| p.distance(from) > TRACK_RADIUS_M)
+    {
+        tasks.push(Task::Fly(points));
+    }
+    tasks.push(Task::Track(Box::new(w)));
+    Ok(tasks)
+}
+
+/// The way from `a` to `b`: straight across when they are within [`SLIDE_M`] and the way is
+/// [`clear`] at the higher of their altitudes (rising or sinking at the lower end), else the
+/// climb-over [`path`] in the drone's cruise layer. Ends at `b`.
+pub fn way(
+    now: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+) -> Result<Vec<DVec3>, MissionError> {
+    let z = a.z.max(b.z);
+    if a.distance(b) > SLIDE_M || !clear(now, a.truncate(), b.truncate(), z) {
+        return path(now, a, b, layer);
+    }
+    let mut points = vec![a.truncate().extend(z), b.truncate().extend(z), b];
+    points.dedup_by(|x, y| x.distance(*y) < 1e-9);
+    if points[0].distance(a) < 1e-9 {
+        points.remove(0);
+    }
+    Ok(points)
+}
+
+/// The length of [`way`], m.
+pub fn travel(
+    now: &Scenario,
+    from: DVec3,
+    to: DVec3,
+    layer: (usize, usize),
+) -> Result<f64, MissionError> {
+    let mut at = from;
+    let mut length = 0.0;
+    for p in way(now, from, to, layer)? {
+        length += at.distance(p);
+        at = p;
+    }
+    Ok(length)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argus_core::file::read_scenario;
+
+    fn offer(covers: &[usize], holder: Option<usize>) -> Offer {
+        Offer {
+            camera: None,
+            holder,
+            position: DVec3::ZERO,
+            yaw: 0.0,
+            tilt: 0.0,
+            covers: covers.to_vec(),
+        }
+    }
+
+    #[test]
+    fn choose_covers_most_and_keeps_held_views_unless_clearly_beaten() {
+        let s = read_scenario("../datasets/paper-small.json".as_ref()).unwrap();
+        let sets = default_planner(&s).unwrap();
+        let all = offers(&sets, &s, 2.0);
+        // Enough drones: a cover of everything any configuration covers, no more than greedy
+        // set cover needs.
+        let union = |cs: &mut dyn Iterator<Item = &Offer>| {
+            cs.flat_map(|o| o.covers.iter().copied())
+                .collect::<std::collections::BTreeSet<usize>>()
+        };
+        let enough = choose(&all, s.targets.len(), usize::MAX);
+        assert_eq!(
+            union(&mut enough.iter().map(|&c| &all[c])),
+            union(&mut all.iter())
+        );
+        let plan = argus_core::plan(&s, &Default::default()).unwrap();
+        assert!(enough.len() <= plan.cameras.len() + 1, "{}", enough.len());
+        // Greedy: the first pick covers the most.
+        let one = choose(&all, s.targets.len(), 1);
+        let most = all.iter().map(|o| o.covers.len()).max().unwrap();
+        assert_eq!(all[one[0]].covers.len(), most);
+        // A held view of 2 is worth a new one of 4 (the tie goes to the earlier offer), not
+        // one of 5.
+        assert_eq!(HOLD_BONUS, 1.0);
+        let held = offer(&[0, 1], Some(0));
+        assert_eq!(
+            choose(&[held.clone(), offer(&[2, 3, 4, 5], None)], 7, 1),
+            vec![0]
+        );
+        assert_eq!(
+            choose(&[held, offer(&[2, 3, 4, 5, 6], None)], 7, 1),
+            vec![1]
+        );
+        // Nothing left to gain: fewer than k.
+        assert_eq!(
+            choose(&[offer(&[0], None), offer(&[0], None)], 1, 2),
+            vec![0]
+        );
+    }
+
+    #[test]
+    fn a_watch_follows_its_targets_and_keeps_out_of_walls() {
+        let mut s = read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
+        let sets = default_planner(&s).unwrap();
+        let w = offers(&sets, &s, 2.0)[0].watch(&s);
+        assert_eq!(w.follow(&s), (w.position, w.yaw));
+        // Move every target 1 m east: the watch moves with them and looks the same way.
+        let east = DVec2::X;
+        for t in &mut s.targets {
+            t.a += east;
+            t.b += east;
+        }
+        s.obstacles.clear();
+        let (at, yaw) = w.follow(&s);
+        assert!((at - w.position - east.extend(0.0)).length() < 1e-9);
+        assert!((yaw - w.yaw).abs() < 1e-9);
+        // A wall across the way: it stays and only turns.
+        let wall = argus_core::Obstacle {
+            id: "w".into(),
+            points: vec![
+                w.position.truncate() + DVec2::new(0.5, -5.0),
+                w.position.truncate() + DVec2::new(0.5, 5.0),
+            ],
+            closed: false,
+            height: None,
+        };
+        s.obstacles.push(wall);
+        let (at, _) = w.follow(&s);
+        assert_eq!(at, w.position);
+    }
+}
