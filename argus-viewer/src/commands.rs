@@ -548,7 +548,7 @@ fn watch(
         let rec = Recording::open(&recording.0, &scenario.name, recording.1)?;
         rec.scenario(scenario, None)?;
         rec.depot(fleet.depot)?;
-        rec.watch(scenario, &report)?;
+        rec.watch(scenario, &report, &out.stderr)?;
         rec.finish()?;
         out.stderr.push_str(&format!(
             "recording: {} in {:.1} ms\n",

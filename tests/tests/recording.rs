@@ -373,3 +373,85 @@ fn simulation_flies_plaza_and_records_every_drone() {
         }
     }
 }
+
+#[test]
+fn a_watch_of_walkers_is_recorded_with_their_motion_and_coverage() {
+    let rrd = rrd_dir().join("plaza-walk-sim.rrd");
+    let mcap = rrd_dir().join("plaza-walk-sim.mcap");
+    let s = dataset("plaza-walk.json");
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        s.as_os_str(),
+        "--drones=4".as_ref(),
+        "--duration=20".as_ref(),
+        "--replan=5".as_ref(),
+        "--mcap".as_ref(),
+        mcap.as_os_str(),
+        "--rrd".as_ref(),
+        rrd.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("watch: 4 drones over 40 moving of 40 targets for 20 s, replanning every 5 s (4 replans)"),
+        "{err}"
+    );
+    assert!(
+        err.contains("coverage of the 40 targets over the watch:"),
+        "{err}"
+    );
+    assert!(err.contains("collisions: 0"), "{err}");
+    let entities = decode(&rrd);
+    assert!(has_component(&entities["/coverage"], "Scalars:scalars"));
+    assert!(has_component(
+        &entities["/world/watch/cameras"],
+        "Points3D:positions"
+    ));
+    let motion = &entities["/world/targets/p1"];
+    assert!(has_component(motion, "Transform3D:translation"));
+    let rows: usize = motion
+        .iter()
+        .filter(|c| !c.is_static())
+        .map(|c| c.num_rows())
+        .sum();
+    assert!(rows >= 200, "{rows} poses of p1");
+    assert!(has_component(
+        &entities["/world/targets/p1/now"],
+        "Points3D:colors"
+    ));
+    let events: usize = entities["/events"].iter().map(|c| c.num_rows()).sum();
+    assert!(events >= 4 + 4 + 4, "{events} events");
+
+    // The MCAP file moves the targets' frames as often.
+    use foxglove::messages::FrameTransform;
+    use foxglove::Decode;
+    let bytes = std::fs::read(&mcap).unwrap();
+    let mut p1 = 0;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        if m.channel.topic == "/tf"
+            && FrameTransform::decode(&m.data[..]).unwrap().child_frame_id == "p1"
+        {
+            p1 += 1;
+        }
+    }
+    assert_eq!(p1, rows);
+}
+
+#[test]
+fn replanning_needs_moving_targets_and_a_watch_writes_no_plan() {
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        dataset("plaza-3d.json").as_os_str(),
+        "--replan=5".as_ref(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("has no tracks"), "{err}");
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        dataset("plaza-walk.json").as_os_str(),
+        "-o".as_ref(),
+        "x.plan.json".as_ref(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("no one plan is flown"), "{err}");
+}

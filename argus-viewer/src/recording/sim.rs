@@ -51,11 +51,19 @@ impl Recording {
         Ok(())
     }
 
-    /// Log a watch of moving targets: what every run has, and the configurations of every
-    /// replan, labelled with the drone sent to each.
-    pub fn watch(&self, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
+    /// Log a watch of moving targets: what every run has, the configurations of every
+    /// replan, labelled with the drone sent to each, and `summary` as the statistics.
+    pub fn watch(&self, s: &Scenario, r: &SimReport, summary: &str) -> Result<(), CliError> {
         self.fleet(s, r)?;
         let rec = self.stream();
+        rec.log_static(
+            paths::STATS,
+            &rerun::TextDocument::from_markdown(format!(
+                "# Watch of {}\n\n```text\n{summary}```\n",
+                s.name
+            )),
+        )
+        .map_err(log_err)?;
         for replan in &r.replans {
             rec.set_duration_secs(SIM_TIME, replan.t);
             let sent: Vec<(usize, &argus_sim::surveil::Offer)> = replan

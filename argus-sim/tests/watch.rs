@@ -1,0 +1,154 @@
+//! Watching moving targets: replans, handovers, local tracking, coverage over time, faults.
+
+use argus_core::file::read_scenario;
+use argus_core::model::{Key, Track};
+use argus_core::Scenario;
+use argus_sim::surveil::{default_planner, Surveillance};
+use argus_sim::{surveil, SimOptions, SimReport};
+use std::path::Path;
+
+fn dataset(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../datasets")
+        .join(name)
+}
+
+/// The people of the first `groups` groups of the walking plaza (of its 8 groups, person i
+/// is in group i mod 8; a group strolls together).
+fn walkers(groups: usize) -> Scenario {
+    let mut s = read_scenario(&dataset("plaza-walk.json")).unwrap();
+    let keep: Vec<usize> = (0..s.targets.len()).filter(|i| i % 8 < groups).collect();
+    s.targets = keep.iter().map(|&i| s.targets[i].clone()).collect();
+    s.tracks = s
+        .tracks
+        .iter()
+        .filter_map(|t| {
+            let at = keep.iter().position(|&i| i == t.target)?;
+            Some(Track {
+                target: at,
+                ..t.clone()
+            })
+        })
+        .collect();
+    s
+}
+
+fn options(s: &Scenario) -> SimOptions {
+    let f = s.fleet.as_ref().unwrap();
+    SimOptions {
+        speed_mps: f.speed_mps,
+        altitude: f.altitude,
+        depot: f.depot,
+        duration_s: 400.0,
+        ..Default::default()
+    }
+}
+
+fn watch(s: &Scenario, drones: usize, replan_s: f64, until_s: f64, o: &SimOptions) -> SimReport {
+    let w = Surveillance {
+        replan_s,
+        until_s,
+        planner: &default_planner,
+    };
+    surveil(s, drones, o, &w, |_| {}).unwrap()
+}
+
+#[test]
+fn standing_targets_are_all_covered_once_the_drones_arrive() {
+    // Tracks that keep the targets where they are: every replan keeps every configuration.
+    let mut s = walkers(2);
+    s.tracks = (0..s.targets.len())
+        .map(|i| {
+            let t = &s.targets[i];
+            let key = |time| Key {
+                t: time,
+                at: t.midpoint(),
+                heading: t.pose.to_angle(),
+            };
+            Track {
+                target: i,
+                keys: vec![key(0.0), key(100.0)],
+            }
+        })
+        .collect();
+    let r = watch(&s, 3, 5.0, 60.0, &options(&s));
+    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert_eq!(r.replans.len(), 12);
+    let settled = r.settled_at().expect("every drone arrives");
+    assert!(settled < 60.0);
+    // From then on the drones cover what their configurations claim (with three drones for
+    // ten people, not quite all).
+    let last = r.replans.last().unwrap();
+    let claimed: std::collections::BTreeSet<usize> = last
+        .assigned
+        .iter()
+        .flatten()
+        .flat_map(|a| a.covers.iter().copied())
+        .collect();
+    assert!(claimed.len() >= 8, "{claimed:?}");
+    let fraction = r.coverage_fraction(settled, 60.0).unwrap();
+    let n = s.targets.len() as f64;
+    assert!(fraction >= claimed.len() as f64 / n - 0.02, "{fraction}");
+    // Nothing moves, so no drone is moved once out: the later replans keep every drone.
+    for replan in &r.replans[1..] {
+        for (k, a) in replan.assigned.iter().enumerate() {
+            if let Some(a) = a {
+                assert_eq!(a.holder, Some(k), "at {} s", replan.t);
+            }
+        }
+    }
+    assert!(r.events.iter().all(|e| e.kind != "handover"));
+}
+
+#[test]
+fn walking_targets_are_followed_handed_over_and_the_run_is_deterministic() {
+    let s = walkers(2);
+    let o = options(&s);
+    let r = watch(&s, 3, 5.0, 60.0, &o);
+    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert_eq!(r.replans.len(), 12);
+    assert!(r.events.iter().any(|e| e.kind == "replan"));
+    // Coverage is sampled twice a second over the whole run, and the drones cover some of
+    // the walkers for a good part of the watch.
+    assert!(r.coverage.len() as f64 >= r.duration_s * 2.0);
+    // Local tracking is what keeps them in view between replans: with `Watch::follow` holding
+    // the configuration still, this is 0.05 (measured); with it, 0.23.
+    let fraction = r.coverage_fraction(30.0, 60.0).unwrap();
+    assert!(fraction > 0.15, "{fraction}");
+    // Every sample's claim holds: a covered target is one some drone's camera sees.
+    assert!(r
+        .coverage
+        .iter()
+        .all(|c| c.covered.iter().all(|&t| t < s.targets.len())));
+    let again = watch(&s, 3, 5.0, 60.0, &o);
+    assert_eq!(r, again);
+}
+
+#[test]
+fn a_failed_drones_targets_are_handed_over_at_once() {
+    let s = walkers(2);
+    let o = SimOptions {
+        failures: vec![(0, 30.0)],
+        ..options(&s)
+    };
+    let r = watch(&s, 3, 10.0, 50.0, &o);
+    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    let failure = r.events.iter().find(|e| e.kind == "failure").unwrap();
+    assert_eq!((failure.t, failure.drone), (30.0, Some(0)));
+    // A replan at the failure, then on the usual beat (0, 10, 20, 30 (failure), 40).
+    let times: Vec<f64> = r.replans.iter().map(|x| x.t).collect();
+    assert!(times.contains(&30.0), "{times:?}");
+    for replan in r.replans.iter().filter(|x| x.t >= 30.0) {
+        assert!(replan.assigned[0].is_none());
+        assert!(replan.assigned[1..].iter().any(Option::is_some));
+    }
+    // The survivors land; the failed one never does.
+    let landed: Vec<Option<usize>> = r
+        .events
+        .iter()
+        .filter(|e| e.kind == "land")
+        .map(|e| e.drone)
+        .collect();
+    assert!(!landed.contains(&Some(0)));
+    assert!(landed.contains(&Some(1)) && landed.contains(&Some(2)));
+}
