@@ -184,39 +184,40 @@ pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
         .collect()
 }
 
-/// A path from `a` to `b` for drone `layer.0` of `layer.1`: up to the lowest of its cruise
-/// layers ([`LAYER_M`]) above both ends and above everything within [`CLEARANCE_M`] of the
-/// leg, across, and down.
-pub fn path(
-    scenario: &Scenario,
-    a: DVec3,
-    b: DVec3,
-    layer: (usize, usize),
-) -> Result<Vec<DVec3>, MissionError> {
-    let leg = Segment::new(a.truncate(), b.truncate());
+/// The lowest altitude at which a drone can fly straight from `a` to `b` (horizontally): the
+/// top of everything within [`CLEARANCE_M`] of the way (or across it, or enclosing an end or
+/// its middle) plus [`CLEARANCE_M`]; 0 over open ground. An obstacle without a height near the
+/// way cannot be flown over: its id is the error.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec2;
+/// // Across building1 (24.212 m tall), and outside the plaza over open ground.
+/// let over = argus_sim::mission::ceiling(&s, DVec2::new(50.0, 27.0), DVec2::new(65.0, 27.0));
+/// assert!((over.unwrap() - 25.212).abs() < 1e-9);
+/// let open = argus_sim::mission::ceiling(&s, DVec2::new(-20.0, -5.0), DVec2::new(-5.0, -5.0));
+/// assert_eq!(open, Ok(0.0));
+/// ```
+pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, String> {
+    let way = Segment::new(a, b);
     let near = |s: &Segment| {
-        segments_intersect(&leg, s)
+        segments_intersect(&way, s)
             || [
-                point_segment_distance(s.a, &leg),
-                point_segment_distance(s.b, &leg),
-                point_segment_distance(leg.a, s),
-                point_segment_distance(leg.b, s),
+                point_segment_distance(s.a, &way),
+                point_segment_distance(s.b, &way),
+                point_segment_distance(way.a, s),
+                point_segment_distance(way.b, s),
             ]
             .iter()
             .any(|&d| d < CLEARANCE_M)
     };
-    let mut top = a.z.max(b.z);
+    let mut top: f64 = 0.0;
     for o in &scenario.obstacles {
-        if o.edges().any(|e| near(&e)) || (o.closed && inside(&o.points, leg.midpoint())) {
+        let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
+        if encloses || o.edges().any(|e| near(&e)) {
             match o.height {
                 Some(h) => top = top.max(h + CLEARANCE_M),
-                None => {
-                    return Err(MissionError::Unbounded {
-                        from: a.to_array(),
-                        to: b.to_array(),
-                        obstacle: o.id.clone(),
-                    })
-                }
+                None => return Err(o.id.clone()),
             }
         }
     }
@@ -225,15 +226,38 @@ pub fn path(
             top = top.max(t.top() + CLEARANCE_M);
         }
     }
+    Ok(top)
+}
+
+/// A path from `a` to `b` for drone `layer.0` of `layer.1`: up to the lowest of its cruise
+/// layers ([`LAYER_M`]) above both ends and the [`ceiling`] of the leg, across, and down.
+pub fn path(
+    scenario: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+) -> Result<Vec<DVec3>, MissionError> {
+    let top = ceiling(scenario, a.truncate(), b.truncate())
+        .map_err(|obstacle| MissionError::Unbounded {
+            from: a.to_array(),
+            to: b.to_array(),
+            obstacle,
+        })?
+        .max(a.z.max(b.z));
     let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
     let j = ((top / LAYER_M - k) / n).ceil().max(0.0);
-    let cruise = (k + j * n) * LAYER_M;
-    let mut pts = vec![a.truncate().extend(cruise), b.truncate().extend(cruise), b];
+    Ok(up_across_down(a, b, (k + j * n) * LAYER_M))
+}
+
+/// Up from `a` to altitude `z`, across to above `b`, down to `b` (points after `a`, repeats
+/// left out).
+pub fn up_across_down(a: DVec3, b: DVec3, z: f64) -> Vec<DVec3> {
+    let mut pts = vec![a.truncate().extend(z), b.truncate().extend(z), b];
     pts.dedup_by(|x, y| x.distance(*y) < 1e-9);
     if pts[0].distance(a) < 1e-9 {
         pts.remove(0);
     }
-    Ok(pts)
+    pts
 }
 
 fn inside(poly: &[DVec2], p: DVec2) -> bool {

@@ -9,9 +9,9 @@
 //! group (up to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks
 //! at their centre.
 
-use crate::mission::{path, MissionError, Task, CLEARANCE_M};
+use crate::mission::{ceiling, path, up_across_down, MissionError, Task, CLEARANCE_M};
 use argus_core::file::SetSystem;
-use argus_core::geometry::{normalize_signed, point_segment_distance, segments_intersect, Segment};
+use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::{DVec2, DVec3};
 
@@ -166,26 +166,10 @@ impl Watch {
     }
 }
 
-/// Whether a drone can move straight from `a` to `b` at altitude `z`: nothing within
-/// [`CLEARANCE_M`] of the way reaches up to `z − CLEARANCE_M`.
+/// Whether a drone can move straight from `a` to `b` at altitude `z`: the way's
+/// [`ceiling`] is not above it.
 pub fn clear(s: &Scenario, a: DVec2, b: DVec2, z: f64) -> bool {
-    let way = Segment::new(a, b);
-    let near = |e: &Segment| {
-        segments_intersect(&way, e)
-            || point_segment_distance(e.a, &way) < CLEARANCE_M
-            || point_segment_distance(e.b, &way) < CLEARANCE_M
-            || point_segment_distance(a, e) < CLEARANCE_M
-            || point_segment_distance(b, e) < CLEARANCE_M
-    };
-    let low = |top: Option<f64>| top.is_some_and(|h| h + CLEARANCE_M <= z);
-    s.obstacles.iter().all(|o| {
-        low(o.height)
-            || !(o.edges().any(|e| near(&e))
-                || o.closed && argus_core::geometry::winding_number(&o.points, b) != 0)
-    }) && s
-        .targets
-        .iter()
-        .all(|t| low(Some(t.top())) || !near(&t.segment()))
+    ceiling(s, a, b).is_ok_and(|top| top <= z)
 }
 
 /// A configuration a drone can be sent to.
@@ -326,12 +310,7 @@ pub fn way(
     if a.distance(b) > SLIDE_M || !clear(now, a.truncate(), b.truncate(), z) {
         return path(now, a, b, layer);
     }
-    let mut points = vec![a.truncate().extend(z), b.truncate().extend(z), b];
-    points.dedup_by(|x, y| x.distance(*y) < 1e-9);
-    if points[0].distance(a) < 1e-9 {
-        points.remove(0);
-    }
-    Ok(points)
+    Ok(up_across_down(a, b, z))
 }
 
 /// The length of [`way`], m.
