@@ -9,7 +9,7 @@
 //! group (up to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks
 //! at their centre.
 
-use crate::mission::{ceiling, path, up_across_down, MissionError, Task, CLEARANCE_M};
+use crate::mission::{ceiling, path, up_across_down, MissionError, Task};
 use argus_core::file::SetSystem;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
@@ -209,7 +209,7 @@ impl Offer {
 }
 
 /// The configurations of `sets`, 2D ones at `altitude`, leaving out those a drone cannot
-/// hold: within [`CLEARANCE_M`] of something as tall ([`clear`]); the planner's poses are
+/// hold: within [`CLEARANCE_M`](crate::mission::CLEARANCE_M) of something as tall ([`clear`]); the planner's poses are
 /// points, a drone is not.
 pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
     let index: std::collections::HashMap<&str, usize> = now
