@@ -36,7 +36,7 @@ pub enum Task {
         dwell_s: f64,
     },
     /// Hold a configuration and keep its targets in view as they move, until re-tasked
-    /// ([`crate::surveil`]).
+    /// ([`crate::surveil`](mod@crate::surveil)).
     Track(Box<crate::surveil::Watch>),
     /// Descend to the pad and switch the motors off.
     Land,

@@ -371,7 +371,7 @@ pub fn simulate_with_progress(
 /// Watch `scenario`'s moving targets with `drones` drones: replan every
 /// [`Surveillance::replan_s`], hand configurations over with the Hungarian algorithm, track
 /// locally in between, and fly home when [`Surveillance::until_s`] is reached
-/// ([`crate::surveil`]). `o.duration_s` still ends the run. Failures hand the failed drone's
+/// ([`crate::surveil`](mod@crate::surveil)). `o.duration_s` still ends the run. Failures hand the failed drone's
 /// targets over at once (an immediate replan). Calls `progress` once per simulated second.
 ///
 /// ```
