@@ -648,7 +648,12 @@ fn run(
             .map(|p| matches!(p, Phase::Task { .. }))
             .collect();
         if o.separation {
-            separate(&mut setpoints, &flying, &now);
+            // Where each drone will be in LOOKAHEAD_S at its present velocity.
+            let positions: Vec<Option<DVec3>> = states
+                .iter()
+                .map(|x| x.map(|x| x.position + x.velocity * LOOKAHEAD_S))
+                .collect();
+            separate(&mut setpoints, &positions, &flying, &now);
         }
         for k in 0..n {
             airborne[k] = None;
@@ -1033,23 +1038,39 @@ fn world_wall(
 /// conflict, m.
 pub const SEPARATION_M: f64 = 1.2;
 
-/// Keep flying drones apart: where two setpoints conflict ([`SEPARATION_M`]), the drone of
-/// the higher index steps aside horizontally to [`SEPARATION_M`] from the other, away from
-/// it (or along a turn of that when the way is not [`crate::surveil::clear`]), else upwards.
-/// Its task moves its setpoint back once the conflict is over. Cruise layers keep transits
-/// apart already; this catches what they do not: slides and tracking at a shared altitude,
-/// descents past a drone that holds, two drones sent to one place.
-fn separate(setpoints: &mut [Setpoint], flying: &[bool], now: &Scenario) {
+/// How far ahead drones' positions are extrapolated to find conflicts, s.
+pub const LOOKAHEAD_S: f64 = 0.5;
+
+/// Keep flying drones apart: where two drones conflict — their positions extrapolated
+/// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and vertically — the drone of the
+/// higher index is sent aside horizontally to [`SEPARATION_M`] from the other, away from it
+/// (or along a turn of that when the way is not [`crate::surveil::clear`]), else upwards, and
+/// held there; its task moves its setpoint back once the conflict is over. Cruise layers keep
+/// transits apart already; this catches what they do not: slides and tracking at a shared
+/// altitude, descents past a drone that holds, two drones sent to one place, and drones that
+/// lag their setpoints after a sharp turn.
+fn separate(
+    setpoints: &mut [Setpoint],
+    positions: &[Option<DVec3>],
+    flying: &[bool],
+    now: &Scenario,
+) {
+    let close = |a: DVec3, b: DVec3| {
+        a.truncate().distance(b.truncate()) < SEPARATION_M && (a.z - b.z).abs() < SEPARATION_M
+    };
     for k in 0..setpoints.len() {
-        if !flying[k] {
+        let Some(here) = positions[k].filter(|_| flying[k]) else {
             continue;
-        }
+        };
         for j in 0..k {
+            let Some(there) = positions[j].filter(|_| flying[j]) else {
+                continue;
+            };
             let (a, b) = (setpoints[j].position, setpoints[k].position);
-            let away = b.truncate() - a.truncate();
-            if !flying[j] || away.length() >= SEPARATION_M || (a.z - b.z).abs() >= SEPARATION_M {
+            if !close(here, there) && !close(a, b) {
                 continue;
             }
+            let away = here.truncate() - there.truncate();
             let dir = if away.length() > 1e-6 {
                 away.normalize()
             } else {
@@ -1058,14 +1079,14 @@ fn separate(setpoints: &mut [Setpoint], flying: &[bool], now: &Scenario) {
             let aside = [0.0, 90.0, -90.0, 180.0]
                 .iter()
                 .map(|deg: &f64| {
-                    a.truncate()
+                    there.truncate()
                         + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * SEPARATION_M
                 })
-                .find(|&p| crate::surveil::clear(now, b.truncate(), p, b.z));
-            match aside {
-                Some(p) => setpoints[k].position = p.extend(b.z),
-                None => setpoints[k].position.z = a.z + SEPARATION_M,
-            }
+                .find(|&p| crate::surveil::clear(now, here.truncate(), p, here.z));
+            setpoints[k].position = match aside {
+                Some(p) => p.extend(here.z),
+                None => here + DVec3::Z * SEPARATION_M,
+            };
             // Hold there: no feed-forward carrying it on into the other.
             setpoints[k].velocity = DVec3::ZERO;
         }

@@ -244,8 +244,12 @@ pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
         .collect()
 }
 
+/// Two chosen configurations are at least this far apart, m: drones hold them side by side.
+pub const SPACING_M: f64 = 2.5;
+
 /// Up to `k` of `offers`, chosen greedily to cover the most targets, a held view's gain
-/// counting [`HOLD_BONUS`] more; ties go to the earlier offer. Indices, ascending.
+/// counting [`HOLD_BONUS`] more, none within [`SPACING_M`] of one chosen before; ties go to
+/// the earlier offer. Indices, ascending.
 pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
     let mut covered = vec![false; targets];
     let mut chosen: Vec<usize> = Vec::new();
@@ -258,8 +262,13 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
                 gain
             }
         };
+        let spaced = |c: usize| {
+            chosen
+                .iter()
+                .all(|&d| offers[d].position.distance(offers[c].position) >= SPACING_M)
+        };
         let best = (0..offers.len())
-            .filter(|c| !chosen.contains(c))
+            .filter(|&c| !chosen.contains(&c) && spaced(c))
             .map(|c| (c, value(&offers[c])))
             .filter(|&(_, v)| v > 0.0)
             .fold(None, |best: Option<(usize, f64)>, (c, v)| match best {
@@ -379,6 +388,13 @@ mod tests {
             choose(&[held, offer(&[2, 3, 4, 5, 6], None)], 7, 1),
             vec![1]
         );
+        // Two drones cannot hold one spot: of two offers at one place, one is taken.
+        assert_eq!(choose(&[offer(&[0], None), offer(&[1], None)], 2, 2), vec![0]);
+        let apart = Offer {
+            position: DVec3::X * SPACING_M,
+            ..offer(&[1], None)
+        };
+        assert_eq!(choose(&[offer(&[0], None), apart], 2, 2), vec![0, 1]);
         // Nothing left to gain: fewer than k.
         assert_eq!(
             choose(&[offer(&[0], None), offer(&[0], None)], 1, 2),
