@@ -249,6 +249,35 @@ pub fn path(
     Ok(up_across_down(a, b, (k + j * n) * LAYER_M))
 }
 
+/// How far a drone flies from `a` to `b`: the length of the climb-over [`path`] of a fleet of
+/// one (up to the lowest whole metre above the leg's [`ceiling`], across, down); the straight
+/// distance where the leg passes an obstacle without a height, which no path crosses. The
+/// same both ways: a routing cost ([`argus_mtsp::Cost`]) that prices the legs as flown.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec3;
+/// // Over building1 (24.212 m): up to 26 m, 15 m across, down again.
+/// let (a, b) = (DVec3::new(50.0, 27.0, 4.0), DVec3::new(65.0, 27.0, 4.0));
+/// assert!((argus_sim::mission::flight_length(&s, a, b) - (22.0 + 15.0 + 22.0)).abs() < 1e-9);
+/// ```
+pub fn flight_length(scenario: &Scenario, a: DVec3, b: DVec3) -> f64 {
+    path(scenario, a, b, (0, 1)).map_or(a.distance(b), |points| polyline_length(a, &points))
+}
+
+/// The length of the polyline from `from` through `points`, m.
+pub fn polyline_length(from: DVec3, points: &[DVec3]) -> f64 {
+    let mut at = from;
+    points
+        .iter()
+        .map(|&p| {
+            let d = at.distance(p);
+            at = p;
+            d
+        })
+        .sum()
+}
+
 /// Up from `a` to altitude `z`, across to above `b`, down to `b` (points after `a`, repeats
 /// left out).
 pub fn up_across_down(a: DVec3, b: DVec3, z: f64) -> Vec<DVec3> {

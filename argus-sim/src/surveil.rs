@@ -9,7 +9,7 @@
 //! group (up to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks
 //! at their centre.
 
-use crate::mission::{ceiling, path, up_across_down, MissionError, Task};
+use crate::mission::{ceiling, path, polyline_length, up_across_down, MissionError, Task};
 use argus_core::file::SetSystem;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
@@ -329,13 +329,7 @@ pub fn travel(
     to: DVec3,
     layer: (usize, usize),
 ) -> Result<f64, MissionError> {
-    let mut at = from;
-    let mut length = 0.0;
-    for p in way(now, from, to, layer)? {
-        length += at.distance(p);
-        at = p;
-    }
-    Ok(length)
+    Ok(polyline_length(from, &way(now, from, to, layer)?))
 }
 
 #[cfg(test)]
@@ -389,7 +383,10 @@ mod tests {
             vec![1]
         );
         // Two drones cannot hold one spot: of two offers at one place, one is taken.
-        assert_eq!(choose(&[offer(&[0], None), offer(&[1], None)], 2, 2), vec![0]);
+        assert_eq!(
+            choose(&[offer(&[0], None), offer(&[1], None)], 2, 2),
+            vec![0]
+        );
         let apart = Offer {
             position: DVec3::X * SPACING_M,
             ..offer(&[1], None)

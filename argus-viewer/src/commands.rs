@@ -115,7 +115,7 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         if f.drones == 0 {
             return Err(CliError::input("--drones 0: at least one drone is needed"));
         }
-        fleet_summary = crate::fleet::route_plan(&mut plan, &f, args.seed)?;
+        fleet_summary = crate::fleet::route_plan(&scenario, &mut plan, &f, args.seed)?;
     }
     let json = to_json(&plan);
     let bound = match (plan.stats.lower_bound, plan.stats.optimal) {
@@ -453,7 +453,7 @@ fn fly_routes(
 ) -> Result<Output, CliError> {
     let started = Instant::now();
     let (mut plan, ..) = run_planner(scenario, Planner::Auto, &PlanOptions::default(), false)?;
-    let routing = crate::fleet::route_plan(&mut plan, fleet, args.seed)?;
+    let routing = crate::fleet::route_plan(scenario, &mut plan, fleet, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {
         duration_s: args.duration_s.unwrap_or(ROUTES_LIMIT_S),

@@ -5,7 +5,8 @@
 use crate::CliError;
 use argus_core::file::{Plan, Route};
 use argus_core::model::Fleet;
-use argus_mtsp::{solve, Euclidean, Objective, Problem, SolveOptions, Stop};
+use argus_core::Scenario;
+use argus_mtsp::{solve, Matrix, Objective, Problem, SolveOptions, Stop};
 use glam::DVec3;
 
 /// Search budget for plan routing: an iteration budget and no time limit, so that the same
@@ -20,9 +21,15 @@ pub fn plan_routing_options(seed: u64) -> SolveOptions {
     }
 }
 
-/// Route `fleet` over `plan`'s cameras and store the routes in the plan. Returns a one-line
-/// summary.
-pub fn route_plan(plan: &mut Plan, fleet: &Fleet, seed: u64) -> Result<String, CliError> {
+/// Route `fleet` over `plan`'s cameras and store the routes in the plan; legs are priced as
+/// the simulated drones fly them, climbing over what is in the way
+/// ([`argus_sim::mission::flight_length`]). Returns a one-line summary.
+pub fn route_plan(
+    scenario: &Scenario,
+    plan: &mut Plan,
+    fleet: &Fleet,
+    seed: u64,
+) -> Result<String, CliError> {
     let objective: Objective = fleet.objective.parse().map_err(CliError::input)?;
     let points: Vec<DVec3> = std::iter::once(fleet.depot)
         .chain(
@@ -50,7 +57,9 @@ pub fn route_plan(plan: &mut Plan, fleet: &Fleet, seed: u64) -> Result<String, C
         objective,
         bounds: Default::default(),
         energy: Default::default(),
-        cost: Box::new(Euclidean::new(points)),
+        cost: Box::new(Matrix::from_fn(points.len(), |a, b| {
+            argus_sim::mission::flight_length(scenario, points[a], points[b])
+        })),
     };
     let solution = solve(&problem, &plan_routing_options(seed))
         .map_err(|e| CliError::input(format!("fleet: {e}")))?;
