@@ -2,7 +2,7 @@
 //! climbs over every obstacle on the way, turn to the planned heading, hold for the dwell time
 //! and capture, then fly back and land.
 
-use argus_core::file::Plan;
+use argus_core::file::{Plan, Route};
 use argus_core::geometry::{point_segment_distance, segments_intersect, Segment};
 use argus_core::Scenario;
 use glam::{DVec2, DVec3};
@@ -85,7 +85,7 @@ pub fn missions(
         return Err(MissionError::NoRoutes);
     }
     let index = |id: &str| plan.cameras.iter().position(|c| c.id == id);
-    let n = plan.routes.len();
+    let layers = layers(&plan.routes);
     plan.routes
         .iter()
         .enumerate()
@@ -94,12 +94,47 @@ pub fn missions(
             let leg = Leg {
                 scenario,
                 plan,
-                drone: (k, n),
+                drone: layers[k],
                 home: pad(depot, k),
                 altitude,
                 dwell_s,
             };
             leg.tasks(pad(depot, k), &cameras)
+        })
+        .collect()
+}
+
+/// Each drone's cruise layers for a fleet's `routes`, as `(rank, of)` for [`path`]: the drones
+/// that fly are ranked in order and share the layers among themselves only, so that drones
+/// left on their pads do not spread the flying ones' layers apart. A drone that did not fly
+/// at first and takes over later shares its rank's layers with a flying one (the separation
+/// of [`crate::simulate()`] keeps them apart if they meet).
+///
+/// ```
+/// use argus_core::file::Route;
+/// let route = |cameras: &[&str]| Route { drone: String::new(),
+///     cameras: cameras.iter().map(|c| c.to_string()).collect(), arrivals_s: vec![],
+///     length_m: 0.0, time_s: 0.0, energy_j: 0.0 };
+/// let routes = [route(&["c1"]), route(&[]), route(&["c2"])];
+/// assert_eq!(argus_sim::mission::layers(&routes), vec![(0, 2), (1, 2), (1, 2)]);
+/// ```
+pub fn layers(routes: &[Route]) -> Vec<(usize, usize)> {
+    let flying = routes
+        .iter()
+        .filter(|r| !r.cameras.is_empty())
+        .count()
+        .max(1);
+    let mut rank = 0;
+    routes
+        .iter()
+        .enumerate()
+        .map(|(k, r)| {
+            if r.cameras.is_empty() {
+                (k % flying, flying)
+            } else {
+                rank += 1;
+                (rank - 1, flying)
+            }
         })
         .collect()
 }

@@ -778,10 +778,11 @@ impl Fleet<'_> {
         report: &mut SimReport,
     ) -> Result<(), MissionError> {
         let n = self.tasks.len();
+        let layers = crate::mission::layers(&plan.routes);
         let leg = |j: usize| Leg {
             scenario,
             plan,
-            drone: (j, n),
+            drone: layers[j],
             home: pad(o.depot, j),
             altitude: o.altitude,
             dwell_s: o.dwell_s,
