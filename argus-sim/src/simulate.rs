@@ -400,7 +400,6 @@ pub fn surveil(
 ) -> Result<SimReport, MissionError> {
     let mode = Mode::Watch {
         s: *watching,
-        sets: SetSystem::default(),
         next: 0.0,
         ended: false,
     };
@@ -412,8 +411,6 @@ enum Mode<'a> {
     Routes(&'a Plan),
     Watch {
         s: Surveillance<'a>,
-        /// The latest replan's configurations.
-        sets: SetSystem,
         /// When the next replan is due, s.
         next: f64,
         /// Whether the drones have been sent home.
@@ -564,14 +561,7 @@ fn run(
                 }
             }
         }
-        if let Mode::Watch {
-            s,
-            sets,
-            next,
-            ended,
-            ..
-        } = &mut mode
-        {
+        if let Mode::Watch { s, next, ended } = &mut mode {
             if !*ended && t >= s.until_s {
                 *ended = true;
                 for k in 0..n {
@@ -593,13 +583,14 @@ fn run(
                     text: format!("watch over after {:.1} s: every drone flies home", t),
                 });
             } else if !*ended && t >= *next {
-                *sets = (s.planner)(&now).map_err(|message| MissionError::Replan { t, message })?;
+                let sets =
+                    (s.planner)(&now).map_err(|message| MissionError::Replan { t, message })?;
                 let mut fleet = Fleet {
                     tasks: &mut tasks,
                     phase: &mut phase,
                     setpoints: &setpoints,
                 };
-                fleet.hand_over(t, &now, sets, o, &mut report)?;
+                fleet.hand_over(t, &now, &sets, o, &mut report)?;
                 while *next <= t {
                     *next += s.replan_s;
                 }
