@@ -124,11 +124,12 @@ enum Command {
         /// Seed of the routing search.
         #[arg(long, default_value_t = 1, value_name = "N")]
         seed: u64,
-        /// Write the plan, with its routes, here too.
+        /// Routes: write the plan, with its routes, here too (moving targets have no one plan).
         #[arg(short, long, value_name = "PLAN")]
         output: Option<PathBuf>,
         /// Remove drone ID (d1, d2, …) at T seconds; the others take over the viewpoints it
-        /// has not captured. Repeatable.
+        /// has not captured (moving targets: a replan at once hands its targets over).
+        /// Repeatable.
         #[arg(long = "fail-drone", value_name = "ID@T", value_parser = parse_failure)]
         fail_drone: Vec<(usize, f64)>,
         /// Also write the run as MCAP with Foxglove schemas (FrameTransform per drone and
