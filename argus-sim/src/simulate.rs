@@ -901,7 +901,6 @@ impl Fleet<'_> {
             };
             let (position, yaw) = w.follow(now);
             all.push(Offer {
-                camera: w.camera,
                 holder: Some(k),
                 position,
                 yaw,

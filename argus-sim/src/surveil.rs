@@ -1,13 +1,14 @@
-//! Watching moving targets (paper §5 and §8.4): every `replan_s` the planner runs on where the
-//! targets are now; one configuration per drone is chosen greedily to cover the most targets,
-//! among the new plan's cameras and the configurations the drones hold or fly to (followed to
-//! where the targets are now; they count [`HOLD_BONUS`] more, so a drone is only moved for a
-//! clearly better view: moving costs the coverage it gives while in transit); the drones are matched to the chosen configurations
-//! with the least total travel (the Hungarian algorithm of [`argus_mtsp::assign`]; a target
-//! whose drone changes is handed over). Between replans each drone keeps its targets in view
-//! on its own ([`Watch::follow`]): it moves and turns with them as if they were one rigid
-//! group (up to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks
-//! at their centre.
+//! Watching moving targets (paper §5 and §8.4). Every `replan_s` the planner runs on where
+//! the targets are now and offers its configurations (its set system). One configuration per
+//! drone is chosen greedily to cover the most targets ([`choose`]) among those and the
+//! configurations the drones hold or fly to, followed to where their targets are now; these
+//! count [`HOLD_BONUS`] more, so that a drone is only moved for a clearly better view (in
+//! transit it covers nothing). The drones are matched to the chosen configurations with the
+//! least total travel (the Hungarian algorithm of [`argus_mtsp::assign`]); a target whose
+//! drone changes is handed over. Between replans each drone keeps its targets in view on its
+//! own ([`Watch::follow`]): it moves and turns with them as if they were one rigid group (up
+//! to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks at their
+//! centre.
 
 use crate::mission::{ceiling, path, polyline_length, up_across_down, MissionError, Task};
 use argus_core::file::SetSystem;
@@ -89,9 +90,6 @@ impl std::fmt::Debug for Surveillance<'_> {
 /// A configuration a drone holds, and the targets it keeps in view there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Watch {
-    /// The configuration of the set system of the replan that made it (`None`: a view the
-    /// drone kept).
-    pub camera: Option<usize>,
     /// The configuration's position, m.
     pub position: DVec3,
     /// Its pan, radians.
@@ -120,7 +118,7 @@ impl Watch {
     ///     "targets": [{"id": "t", "a": [0, -0.5], "b": [0, 0.5], "facing": [1, 0]}]}"#,
     ///     "s.json", "s").unwrap();
     /// // A camera 5 m in front of the target, looking back at it.
-    /// let w = Watch { camera: None, position: DVec3::new(5.0, 0.0, 2.0), yaw: std::f64::consts::PI,
+    /// let w = Watch { position: DVec3::new(5.0, 0.0, 2.0), yaw: std::f64::consts::PI,
     ///     tilt: 0.0, targets: vec![0], anchors: vec![(DVec2::ZERO, 0.0)] };
     /// // The target turns 30° to the left: the camera goes round with it.
     /// s.targets[0] = s.targets[0].moved(DVec2::ZERO, 30f64.to_radians());
@@ -175,9 +173,6 @@ pub fn clear(s: &Scenario, a: DVec2, b: DVec2, z: f64) -> bool {
 /// A configuration a drone can be sent to.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Offer {
-    /// The configuration of the replan's set system it is (`None`: a drone's own view, not
-    /// from this replan).
-    pub camera: Option<usize>,
     /// The drone that holds it or flies to it now.
     pub holder: Option<usize>,
     /// Where, m.
@@ -194,7 +189,6 @@ impl Offer {
     /// The watch that holds this configuration, anchored on the targets' poses in `now`.
     pub fn watch(&self, now: &Scenario) -> Watch {
         Watch {
-            camera: self.camera,
             position: self.position,
             yaw: self.yaw,
             tilt: self.tilt,
@@ -209,8 +203,8 @@ impl Offer {
 }
 
 /// The configurations of `sets`, 2D ones at `altitude`, leaving out those a drone cannot
-/// hold: within [`CLEARANCE_M`](crate::mission::CLEARANCE_M) of something as tall ([`clear`]); the planner's poses are
-/// points, a drone is not.
+/// hold: within [`CLEARANCE_M`](crate::mission::CLEARANCE_M) of something as tall
+/// ([`clear`]); the planner's poses are points, a drone is not.
 pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
     let index: std::collections::HashMap<&str, usize> = now
         .targets
@@ -220,12 +214,11 @@ pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
         .collect();
     sets.configurations
         .iter()
-        .enumerate()
-        .filter(|(_, cam)| {
+        .filter(|cam| {
             let p = cam.position.with_altitude(altitude);
             clear(now, p.truncate(), p.truncate(), p.z)
         })
-        .map(|(c, cam)| {
+        .map(|cam| {
             let mut covers: Vec<usize> = cam
                 .covers
                 .iter()
@@ -233,7 +226,6 @@ pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
                 .collect();
             covers.sort_unstable();
             Offer {
-                camera: Some(c),
                 holder: None,
                 position: cam.position.with_altitude(altitude),
                 yaw: cam.heading_deg.to_radians(),
@@ -339,7 +331,6 @@ mod tests {
 
     fn offer(covers: &[usize], holder: Option<usize>) -> Offer {
         Offer {
-            camera: None,
             holder,
             position: DVec3::ZERO,
             yaw: 0.0,
