@@ -872,9 +872,10 @@ impl Fleet<'_> {
 
 impl Fleet<'_> {
     /// Send the drones still in the run to configurations for the targets where `now` has
-    /// them: one per drone, chosen among `plan`'s cameras and the views the drones hold
-    /// ([`choose`]), matched with the least total travel ([`argus_mtsp::assign`]). Logs the
-    /// replan and every handover, a target whose drone changes.
+    /// them: one per drone, chosen among the replan's configurations `sets` and the drones'
+    /// commitments ([`choose`]), matched with the least total travel
+    /// ([`argus_mtsp::assign`]). Logs the replan and every handover, a target whose drone
+    /// changes.
     fn hand_over(
         &mut self,
         t: f64,
@@ -929,13 +930,12 @@ impl Fleet<'_> {
             if offer.holder == Some(k) {
                 // It keeps its commitment: the watch is anchored anew where it is going.
                 kept += 1;
-                if let Phase::Task { i, since, leg } = self.phase[k] {
+                if let Phase::Task { i, .. } = self.phase[k] {
                     let at = i + self.tasks[k][i..]
                         .iter()
                         .position(|task| matches!(task, Task::Track(_)))
                         .expect("a held watch");
                     self.tasks[k][at] = Task::Track(Box::new(w));
-                    self.phase[k] = Phase::Task { i, since, leg };
                 }
             } else {
                 self.tasks[k] = tasks_to(now, self.setpoints[k].position, w, (k, n))?;
