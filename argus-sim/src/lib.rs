@@ -6,6 +6,7 @@
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
 //! - [`mission`]: each drone's tasks: climb-over paths, captures, landing;
+//! - [`setpoint`]: braking into corners and goals, separation between flying drones;
 //! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy, what the
 //!   fleet covers over time;
 //! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning, Hungarian
@@ -15,6 +16,7 @@
 
 pub mod controller;
 pub mod mission;
+pub mod setpoint;
 pub mod simulate;
 pub mod surveil;
 pub mod vehicle;

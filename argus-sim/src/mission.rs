@@ -108,7 +108,7 @@ pub fn missions(
 /// that fly are ranked in order and share the layers among themselves only, so that drones
 /// left on their pads do not spread the flying ones' layers apart. A drone that did not fly
 /// at first and takes over later shares its rank's layers with a flying one (the separation
-/// of [`crate::simulate()`] keeps them apart if they meet).
+/// of [`crate::setpoint`] keeps them apart if they meet).
 ///
 /// ```
 /// use argus_core::file::Route;

@@ -1,0 +1,88 @@
+//! Shaping the setpoints the controller tracks: braking into corners and goals, and keeping
+//! flying drones apart.
+
+use crate::controller::Setpoint;
+use argus_core::Scenario;
+use glam::DVec3;
+
+/// Setpoints of two flying drones closer than this, horizontally and vertically, are in
+/// conflict, m.
+pub const SEPARATION_M: f64 = 1.2;
+
+/// How far ahead drones' positions are extrapolated to find conflicts, s.
+pub const LOOKAHEAD_S: f64 = 0.5;
+
+/// Keep flying drones apart: where two drones conflict — their positions extrapolated
+/// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
+/// vertically — the drone of the higher index is sent aside horizontally to
+/// [`SEPARATION_M`] from the other, away from it (or along a turn of that when the way is not
+/// [`crate::surveil::clear`]), else upwards, and held there; its task moves its setpoint back once the conflict is over. Cruise layers keep
+/// transits apart already; this catches what they do not: slides and tracking at a shared
+/// altitude, descents past a drone that holds, two drones sent to one place, and drones that
+/// lag their setpoints after a sharp turn.
+pub(crate) fn separate(
+    setpoints: &mut [Setpoint],
+    positions: &[Option<DVec3>],
+    flying: &[bool],
+    now: &Scenario,
+) {
+    let close = |a: DVec3, b: DVec3| {
+        a.truncate().distance(b.truncate()) < SEPARATION_M && (a.z - b.z).abs() < SEPARATION_M
+    };
+    for k in 0..setpoints.len() {
+        let Some(here) = positions[k].filter(|_| flying[k]) else {
+            continue;
+        };
+        for j in 0..k {
+            let Some(there) = positions[j].filter(|_| flying[j]) else {
+                continue;
+            };
+            let (a, b) = (setpoints[j].position, setpoints[k].position);
+            if !close(here, there) && !close(a, b) {
+                continue;
+            }
+            let away = here.truncate() - there.truncate();
+            let dir = if away.length() > 1e-6 {
+                away.normalize()
+            } else {
+                glam::DVec2::X
+            };
+            let aside = [0.0, 90.0, -90.0, 180.0]
+                .iter()
+                .map(|deg: &f64| {
+                    there.truncate()
+                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * SEPARATION_M
+                })
+                .find(|&p| crate::surveil::clear(now, here.truncate(), p, here.z));
+            setpoints[k].position = match aside {
+                Some(p) => p.extend(here.z),
+                None => here + DVec3::Z * SEPARATION_M,
+            };
+            // Hold there: no feed-forward carrying it on into the other.
+            setpoints[k].velocity = DVec3::ZERO;
+        }
+    }
+}
+
+/// Deceleration of the setpoint as it comes to a path corner, a configuration or the ground,
+/// m/s²: it stops there instead of overshooting at cruise speed.
+pub const BRAKE_MPS2: f64 = 2.0;
+
+/// Descent speed when landing, m/s.
+pub const LANDING_MPS: f64 = 0.5;
+
+/// Move the setpoint one step of `dt` towards `goal` at up to `speed`, braking at
+/// [`BRAKE_MPS2`] to stop there; whether it is there.
+pub(crate) fn approach(sp: &mut Setpoint, goal: DVec3, speed: f64, dt: f64) -> bool {
+    let to = goal - sp.position;
+    let speed = speed.min((2.0 * BRAKE_MPS2 * to.length()).sqrt());
+    if to.length() > speed * dt {
+        sp.velocity = to.normalize() * speed;
+        sp.position += sp.velocity * dt;
+        false
+    } else {
+        sp.position = goal;
+        sp.velocity = DVec3::ZERO;
+        true
+    }
+}
