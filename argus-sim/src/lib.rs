@@ -15,6 +15,7 @@
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
 
 pub mod controller;
+mod fleet;
 pub mod mission;
 pub mod setpoint;
 pub mod simulate;

@@ -1,0 +1,270 @@
+//! The fleet's decisions during a run: re-routing the viewpoints of a drone that fails, and
+//! handing configurations over to the drones at each replan of a watch.
+
+use crate::controller::Setpoint;
+use crate::mission::{cameras_in, pad, Leg, MissionError, Task};
+use crate::simulate::{Checker, Event, Phase, Replan, SimOptions, SimReport};
+use crate::surveil::{choose, offers, tasks_to, travel, Offer};
+use argus_core::file::{Plan, SetSystem};
+use argus_core::Scenario;
+use glam::DVec3;
+use std::collections::BTreeSet;
+
+/// The drones' task lists and phases, for re-routing when one fails and handing over at a
+/// replan.
+pub(crate) struct Fleet<'a> {
+    pub(crate) tasks: &'a mut [Vec<Task>],
+    pub(crate) phase: &'a mut [Phase],
+    pub(crate) setpoints: &'a [Setpoint],
+}
+
+impl Fleet<'_> {
+    /// Remove drone `k`: each viewpoint it has not captured yet goes, in its order, to the
+    /// surviving drone whose last viewpoint is nearest, appended to its route.
+    pub(crate) fn fail(
+        &mut self,
+        k: usize,
+        t: f64,
+        scenario: &Scenario,
+        plan: &Plan,
+        o: &SimOptions,
+        report: &mut SimReport,
+    ) -> Result<(), MissionError> {
+        let n = self.tasks.len();
+        let layers = crate::mission::layers(&plan.routes);
+        let leg = |j: usize| Leg {
+            scenario,
+            plan,
+            drone: layers[j],
+            home: pad(o.depot, j),
+            altitude: o.altitude,
+            dwell_s: o.dwell_s,
+        };
+        let unvisited = match self.phase[k] {
+            Phase::Task { i, .. } => cameras_in(&self.tasks[k][i..]),
+            Phase::Ready => cameras_in(&self.tasks[k]),
+            _ => Vec::new(),
+        };
+        self.phase[k] = Phase::Failed;
+        let names = |cs: &[usize]| {
+            cs.iter()
+                .map(|&c| plan.cameras[c].id.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        report.events.push(Event {
+            t,
+            drone: Some(k),
+            kind: "failure",
+            text: format!("d{} fails; viewpoints left: {}", k + 1, names(&unvisited)),
+        });
+        let survivors: Vec<usize> = (0..n).filter(|&j| self.phase[j] != Phase::Failed).collect();
+        if survivors.is_empty() || unvisited.is_empty() {
+            return Ok(());
+        }
+        // Each survivor's route from where it is committed to: the viewpoint it is capturing
+        // or flying to, or its setpoint.
+        let mut plans: Vec<(usize, DVec3, Vec<usize>)> = survivors
+            .iter()
+            .map(|&j| match self.phase[j] {
+                Phase::Task { i, .. } => match self.tasks[j][i] {
+                    Task::Capture { camera, .. } => (
+                        i + 1,
+                        leg(j).position(camera),
+                        cameras_in(&self.tasks[j][i + 1..]),
+                    ),
+                    _ => (
+                        i,
+                        self.setpoints[j].position,
+                        cameras_in(&self.tasks[j][i..]),
+                    ),
+                },
+                _ => (0, self.setpoints[j].position, cameras_in(&self.tasks[j])),
+            })
+            .collect();
+        let mut extra = vec![Vec::new(); survivors.len()];
+        for &c in &unvisited {
+            let p = leg(0).position(c);
+            let last = |s: usize| {
+                plans[s]
+                    .2
+                    .last()
+                    .map_or(plans[s].1, |&l| leg(0).position(l))
+                    .distance(p)
+            };
+            let s = (0..survivors.len())
+                .min_by(|&a, &b| last(a).total_cmp(&last(b)))
+                .expect("survivors");
+            plans[s].2.push(c);
+            extra[s].push(c);
+        }
+        for (s, &j) in survivors.iter().enumerate() {
+            if extra[s].is_empty() {
+                continue;
+            }
+            let (keep, from, cameras) = &plans[s];
+            let tail = leg(j).tasks(*from, cameras)?;
+            match self.phase[j] {
+                Phase::Task { i, .. } => {
+                    self.tasks[j].truncate(*keep);
+                    self.tasks[j].extend(tail);
+                    if *keep == i {
+                        self.phase[j] = Phase::Task {
+                            i,
+                            since: t,
+                            leg: 0,
+                        };
+                    }
+                }
+                _ => {
+                    self.tasks[j] = tail;
+                    self.phase[j] = Phase::Ready;
+                }
+            }
+            report.events.push(Event {
+                t,
+                drone: Some(j),
+                kind: "reroute",
+                text: format!("d{} takes over {} from d{}", j + 1, names(&extra[s]), k + 1),
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Fleet<'_> {
+    /// Send the drones still in the run to configurations for the targets where `now` has
+    /// them: one per drone, chosen among the replan's configurations `sets` and the drones'
+    /// commitments ([`choose`]), matched with the least total travel
+    /// ([`argus_mtsp::assign`]). Logs the replan and every handover, a target whose drone
+    /// changes.
+    pub(crate) fn hand_over(
+        &mut self,
+        t: f64,
+        now: &Scenario,
+        sets: &SetSystem,
+        o: &SimOptions,
+        report: &mut SimReport,
+    ) -> Result<(), MissionError> {
+        let n = self.tasks.len();
+        let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
+        let checker = Checker::new(now);
+        let mut all = offers(sets, now, o.altitude);
+        // Each drone's commitment: the watch it holds or flies to, where that watch would be
+        // now, with what it would cover from there.
+        for &k in &alive {
+            let Phase::Task { i, .. } = self.phase[k] else {
+                continue;
+            };
+            let Some(w) = self.tasks[k][i..].iter().find_map(|task| match task {
+                Task::Track(w) => Some(w),
+                _ => None,
+            }) else {
+                continue;
+            };
+            let (position, yaw) = w.follow(now);
+            all.push(Offer {
+                holder: Some(k),
+                position,
+                yaw,
+                tilt: w.tilt,
+                covers: checker.covered(position, yaw, w.tilt),
+            });
+        }
+        let chosen = choose(&all, now.targets.len(), alive.len());
+        let mut costs = Vec::with_capacity(alive.len());
+        for &k in &alive {
+            let from = self.setpoints[k].position;
+            let row: Result<Vec<f64>, MissionError> = chosen
+                .iter()
+                .map(|&c| travel(now, from, all[c].position, (k, n)))
+                .collect();
+            costs.push(row?);
+        }
+        let matched = argus_mtsp::assign(&costs).expect("path lengths are finite");
+        let mut assigned = vec![None; n];
+        let (mut travelled, mut kept) = (0.0, 0);
+        for (i, &k) in alive.iter().enumerate() {
+            let Some(j) = matched[i] else { continue };
+            let offer = &all[chosen[j]];
+            travelled += costs[i][j];
+            let w = offer.watch(now);
+            if offer.holder == Some(k) {
+                // It keeps its commitment: the watch is anchored anew where it is going.
+                kept += 1;
+                if let Phase::Task { i, .. } = self.phase[k] {
+                    let at = i + self.tasks[k][i..]
+                        .iter()
+                        .position(|task| matches!(task, Task::Track(_)))
+                        .expect("a held watch");
+                    self.tasks[k][at] = Task::Track(Box::new(w));
+                }
+            } else {
+                self.tasks[k] = tasks_to(now, self.setpoints[k].position, w, (k, n))?;
+                self.phase[k] = match self.phase[k] {
+                    Phase::Task { .. } => Phase::Task {
+                        i: 0,
+                        since: t,
+                        leg: 0,
+                    },
+                    _ => Phase::Ready,
+                };
+            }
+            assigned[k] = Some(offer.clone());
+        }
+        let covered: BTreeSet<usize> = chosen
+            .iter()
+            .flat_map(|&c| all[c].covers.iter().copied())
+            .collect();
+        report.events.push(Event {
+            t,
+            drone: None,
+            kind: "replan",
+            text: format!(
+                "{} configurations for {} targets; {} drones keep theirs, {} are sent to new ones; together they cover {}; {:.1} m of travel",
+                sets.configurations.len(),
+                now.targets.len(),
+                kept,
+                chosen.len() - kept,
+                covered.len(),
+                travelled
+            ),
+        });
+        // Handovers: each target's drone before and after.
+        let owners = |assigned: &[Option<Offer>]| {
+            let mut owner = vec![None; now.targets.len()];
+            for (k, a) in assigned.iter().enumerate() {
+                for &t in a.iter().flat_map(|a| a.covers.iter()) {
+                    owner[t].get_or_insert(k);
+                }
+            }
+            owner
+        };
+        if let Some(last) = report.replans.last() {
+            let (before, after) = (owners(&last.assigned), owners(&assigned));
+            let mut moves: std::collections::BTreeMap<(usize, usize), Vec<&str>> =
+                Default::default();
+            for (i, (b, a)) in before.iter().zip(&after).enumerate() {
+                if let (Some(b), Some(a)) = (b, a) {
+                    if b != a {
+                        moves.entry((*b, *a)).or_default().push(&now.targets[i].id);
+                    }
+                }
+            }
+            for ((from, to), ids) in moves {
+                report.events.push(Event {
+                    t,
+                    drone: Some(to),
+                    kind: "handover",
+                    text: format!("{}: d{} → d{}", ids.join(", "), from + 1, to + 1),
+                });
+            }
+        }
+        report.replans.push(Replan {
+            t,
+            configurations: sets.configurations.len(),
+            assigned,
+        });
+        Ok(())
+    }
+}
