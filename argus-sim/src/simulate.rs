@@ -447,18 +447,17 @@ fn run(
             ));
         }
     }
-    // Moving targets with a height are kinematic bodies, moved to their track's pose each step.
+    // Moving targets with a height are kinematic bodies, moved to their track's pose each
+    // step: (track index, body).
     let mut movers: Vec<(usize, RigidBodyHandle)> = Vec::new();
     for (i, t) in scenario.targets.iter().enumerate() {
         if let Some(h) = t.height {
-            let body = scenario
-                .tracks
-                .iter()
-                .any(|k| k.target == i)
-                .then(|| world.insert_body(RigidBodyBuilder::kinematic_position_based()));
+            let track = scenario.tracks.iter().position(|k| k.target == i);
+            let body =
+                track.map(|_| world.insert_body(RigidBodyBuilder::kinematic_position_based()));
             let handle = world_wall(&mut world, t.a, t.b, t.base, t.base + h, body);
             names.push((handle, format!("target {}", t.id)));
-            movers.extend(body.map(|b| (i, b)));
+            movers.extend(track.zip(body));
         }
     }
     let n = tasks.len();
@@ -520,22 +519,15 @@ fn run(
     for step in 0..=steps {
         let t = step as f64 * dt;
         if scenario.moving() {
-            now = scenario.at(t);
-            for &(i, body) in &movers {
-                let (at, heading) = scenario.tracks.iter().find(|k| k.target == i).map_or(
-                    (
-                        scenario.targets[i].midpoint(),
-                        scenario.targets[i].pose.to_angle(),
-                    ),
-                    |k| k.pose_at(t),
-                );
-                let from = scenario.targets[i].midpoint();
-                let turn = heading - scenario.targets[i].pose.to_angle();
-                // The collider sits at the start pose in the body's frame: move the frame so
-                // that the start pose lands on the current one.
+            scenario.place_targets(t, &mut now.targets);
+            for &(k, body) in &movers {
+                let track = &scenario.tracks[k];
+                // The collider sits at the start pose in the body's frame: move the frame by
+                // the motion that carries the start pose to the current one.
+                let (shift, turn) = track.displacement(&scenario.targets[track.target], t);
                 let r = DQuat::from_rotation_z(turn);
-                let shift = at.extend(0.0) - r * from.extend(0.0);
-                world.bodies[body].set_next_kinematic_position(Pose::from_parts(shift, r));
+                world.bodies[body]
+                    .set_next_kinematic_position(Pose::from_parts(shift.extend(0.0), r));
             }
         }
         for &(k, at) in &o.failures {

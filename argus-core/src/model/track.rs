@@ -66,6 +66,28 @@ impl Track {
         (p.at.lerp(q.at, s), p.heading + turn * s)
     }
 
+    /// The rigid motion that carries `start` (the target at `t = 0`) to where the track has
+    /// it at `t`: `p ↦ rotate(turn, p) + shift`, as `(shift, turn)` (radians).
+    ///
+    /// ```
+    /// use argus_core::model::{Key, Track};
+    /// use argus_core::Target;
+    /// use glam::DVec2;
+    /// let start = Target::facing_left("t", DVec2::new(-1.0, 0.0), DVec2::new(1.0, 0.0));
+    /// let track = Track { target: 0, keys: vec![
+    ///     Key { t: 0.0, at: DVec2::ZERO, heading: start.pose.to_angle() },
+    ///     Key { t: 1.0, at: DVec2::new(3.0, 0.0), heading: 0.0 }, // turned right by 90°
+    /// ] };
+    /// let (shift, turn) = track.displacement(&start, 1.0);
+    /// let moved = start.moved(DVec2::new(3.0, 0.0), 0.0);
+    /// assert!((DVec2::from_angle(turn).rotate(start.a) + shift - moved.a).length() < 1e-12);
+    /// ```
+    pub fn displacement(&self, start: &Target, t: f64) -> (DVec2, f64) {
+        let (at, heading) = self.pose_at(t);
+        let turn = heading - start.pose.to_angle();
+        (at - DVec2::from_angle(turn).rotate(start.midpoint()), turn)
+    }
+
     /// Time of the last key, s: the target stands still from then on.
     pub fn end(&self) -> f64 {
         self.keys.last().map_or(0.0, |k| k.t)
@@ -118,11 +140,18 @@ impl Scenario {
     /// ```
     pub fn at(&self, t: f64) -> Scenario {
         let mut s = self.clone();
+        self.place_targets(t, &mut s.targets);
+        s
+    }
+
+    /// Write the tracked targets' poses at `t` into `targets` (this scenario's targets, or a
+    /// copy of them), leaving the others as they are: [`Scenario::at`] without copying the
+    /// rest of the scenario, for a simulation that moves its targets every step.
+    pub fn place_targets(&self, t: f64, targets: &mut [Target]) {
         for track in &self.tracks {
             let (at, heading) = track.pose_at(t);
-            s.targets[track.target] = self.targets[track.target].moved(at, heading);
+            targets[track.target] = self.targets[track.target].moved(at, heading);
         }
-        s
     }
 
     /// When the last tracked target stops, s (0 without tracks).

@@ -173,13 +173,11 @@ impl Recording {
             .collect();
         for track in &s.tracks {
             let target = &s.targets[track.target];
-            let (m0, h0) = (target.midpoint(), target.pose.to_angle());
             let poses: Vec<(DVec3, DQuat)> = times
                 .iter()
                 .map(|&t| {
-                    let (at, heading) = track.pose_at(t);
-                    let turn = DQuat::from_rotation_z(heading - h0);
-                    (at.extend(0.0) - turn * m0.extend(0.0), turn)
+                    let (shift, turn) = track.displacement(target, t);
+                    (shift.extend(0.0), DQuat::from_rotation_z(turn))
                 })
                 .collect();
             let pose = rerun::Transform3D::update_fields()
