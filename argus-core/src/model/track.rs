@@ -126,7 +126,7 @@ impl Scenario {
     }
 
     /// The scenario at time `t`: every tracked target where its track puts it (the tracks are
-    /// kept, so `s.at(a).at(b) == s.at(b)`).
+    /// kept, so `s.at(a).at(b)` is `s.at(b)` up to rounding).
     ///
     /// ```
     /// use argus_core::model::{Key, Track};
