@@ -309,7 +309,12 @@ impl<'s> Coverage<'s> {
         let mut near = Vec::with_capacity(256);
         self.grid
             .near(p, self.scenario.camera.r_max + self.tol.length, &mut near);
-        View { position: p, near }
+        let boxes = near.iter().map(|&i| self.boxes[i as usize]).collect();
+        View {
+            position: p,
+            near,
+            boxes,
+        }
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index
@@ -393,9 +398,10 @@ impl<'s> Coverage<'s> {
         // Bounding boxes are compared exactly (min/max of input coordinates), so the
         // filter never drops an occluder that touches the closed triangle.
         let (lo, hi) = (p.min(qa).min(qb), p.max(qa).max(qb));
-        for &i in &view.near {
-            let b = &self.boxes[i as usize];
-            if b[0] > hi.x || b[1] > hi.y || b[2] < lo.x || b[3] < lo.y {
+        for (&i, b) in view.near.iter().zip(&view.boxes) {
+            // One branch per occluder, not four: which of them fail is unpredictable.
+            let apart = (b[0] > hi.x) | (b[1] > hi.y) | (b[2] < lo.x) | (b[3] < lo.y);
+            if apart {
                 continue;
             }
             let (seg, owner) = self.occluders[i as usize];

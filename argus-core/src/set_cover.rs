@@ -13,7 +13,6 @@ mod exact;
 
 pub use exact::{exact, ExactCover, ExactError, SOLVER};
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// A set to choose from: the elements it covers and its tie-breaking cost.
@@ -25,27 +24,38 @@ pub struct CandidateSet<'a> {
     pub cost: f64,
 }
 
-#[derive(Debug, PartialEq)]
-struct Entry {
-    gain: usize,
-    cost: f64,
-    index: usize,
-}
+/// A heap entry packed into one integer that orders as the selection does: more gain first,
+/// then less cost (in the order of [`f64::total_cmp`]), then the lower index. One integer
+/// comparison per heap step, 16 bytes per entry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Entry(u128);
 
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.gain
-            .cmp(&o.gain)
-            .then_with(|| o.cost.total_cmp(&self.cost))
-            .then_with(|| o.index.cmp(&self.index))
+impl Entry {
+    /// Gains and indices are below 2³² (an index is a position in a slice of sets, each at
+    /// least 16 bytes; a gain is at most the universe).
+    fn new(gain: usize, cost: f64, index: usize) -> Self {
+        let bits = cost.to_bits();
+        // Unsigned image of the total order of f64: flip the sign bit of positives, all bits
+        // of negatives.
+        let ordered = if bits >> 63 == 1 {
+            !bits
+        } else {
+            bits | 1 << 63
+        };
+        Entry((gain as u128) << 96 | u128::from(!ordered) << 32 | u128::from(!(index as u32)))
     }
-}
 
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
+    #[cfg(test)]
+    fn gain(self) -> usize {
+        (self.0 >> 96) as usize
+    }
+
+    fn index(self) -> usize {
+        !(self.0 as u32) as usize
+    }
+
+    fn with_gain(self, gain: usize) -> Self {
+        Entry((gain as u128) << 96 | (self.0 & ((1u128 << 96) - 1)))
     }
 }
 
@@ -67,15 +77,21 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         .iter()
         .enumerate()
         .filter(|(_, s)| !s.elements.is_empty())
-        .map(|(index, s)| Entry {
-            gain: s.elements.len(),
-            cost: s.cost,
-            index,
-        })
+        .map(|(index, s)| Entry::new(s.elements.len(), s.cost, index))
         .collect();
+    // Elements some set covers: once they are all covered the remaining sets gain nothing, and
+    // the heap is not drained to find that out.
+    let mut coverable = vec![false; universe];
+    for s in sets {
+        for &e in s.elements {
+            coverable[e as usize] = true;
+        }
+    }
+    let mut uncovered = coverable.iter().filter(|&&c| c).count();
     let mut chosen = Vec::new();
-    while let Some(top) = heap.pop() {
-        let gain = sets[top.index]
+    while uncovered > 0 {
+        let Some(top) = heap.pop() else { break };
+        let gain = sets[top.index()]
             .elements
             .iter()
             .filter(|&&e| !covered[e as usize])
@@ -83,15 +99,18 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         if gain == 0 {
             continue;
         }
-        let fresh = Entry { gain, ..top };
-        if heap.peek().is_some_and(|next| *next > fresh) {
+        let fresh = top.with_gain(gain);
+        if heap.peek().is_some_and(|&next| next > fresh) {
             heap.push(fresh);
             continue;
         }
-        for &e in sets[fresh.index].elements {
-            covered[e as usize] = true;
+        let index = fresh.index();
+        for &e in sets[index].elements {
+            if !std::mem::replace(&mut covered[e as usize], true) {
+                uncovered -= 1;
+            }
         }
-        chosen.push(fresh.index);
+        chosen.push(index);
     }
     drop_redundant(universe, sets, chosen)
 }
@@ -138,19 +157,15 @@ mod tests {
                 .enumerate()
                 .map(|(i, s)| {
                     let g = s.elements.iter().filter(|&&e| !covered[e as usize]).count();
-                    Entry {
-                        gain: g,
-                        cost: s.cost,
-                        index: i,
-                    }
+                    Entry::new(g, s.cost, i)
                 })
-                .filter(|e| e.gain > 0)
+                .filter(|e| e.gain() > 0)
                 .max();
             let Some(best) = best else { break };
-            for &e in sets[best.index].elements {
+            for &e in sets[best.index()].elements {
                 covered[e as usize] = true;
             }
-            chosen.push(best.index);
+            chosen.push(best.index());
         }
         chosen
     }
@@ -180,6 +195,39 @@ mod tests {
                 .collect();
             let plain = drop_redundant(universe, &sets, plain(universe, &sets));
             assert_eq!(greedy(universe, &sets), plain);
+        }
+    }
+
+    #[test]
+    fn packed_entries_order_by_gain_then_least_cost_then_lowest_index() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let costs = [
+            f64::NEG_INFINITY,
+            -2.5,
+            -0.0,
+            0.0,
+            1e-300,
+            0.7,
+            3.0,
+            f64::INFINITY,
+        ];
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| {
+            (
+                rng.random_range(0..4usize),
+                costs[rng.random_range(0..costs.len())],
+                rng.random_range(0..5usize),
+            )
+        };
+        for _ in 0..2000 {
+            let (x, y) = (pick(&mut rng), pick(&mut rng));
+            let expected =
+                x.0.cmp(&y.0)
+                    .then_with(|| y.1.total_cmp(&x.1))
+                    .then_with(|| y.2.cmp(&x.2));
+            let (ex, ey) = (Entry::new(x.0, x.1, x.2), Entry::new(y.0, y.1, y.2));
+            assert_eq!(ex.cmp(&ey), expected, "{x:?} vs {y:?}");
+            assert_eq!((ex.gain(), ex.index()), (x.0, x.2));
+            assert_eq!(ex.with_gain(y.0), Entry::new(y.0, x.1, x.2));
         }
     }
 

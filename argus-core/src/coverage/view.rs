@@ -11,6 +11,10 @@ pub struct View {
     pub(super) position: DVec2,
     /// Occluder indices within reach, ascending (targets first).
     pub(super) near: Vec<u32>,
+    /// Their bounding boxes, `[min x, min y, max x, max y]`, in the same order: copied here so
+    /// the occlusion filter of every target checked from this position scans one contiguous
+    /// array.
+    pub(super) boxes: Vec<[f64; 4]>,
 }
 
 impl View {
