@@ -306,15 +306,23 @@ impl<'s> Coverage<'s> {
     /// The occluders that may block any sightline from `p` to a target in range (a superset
     /// of those within `r_max`), prepared for [`Coverage::placement`].
     pub fn view(&self, p: DVec2) -> View {
-        let mut near = Vec::with_capacity(256);
-        self.grid
-            .near(p, self.scenario.camera.r_max + self.tol.length, &mut near);
-        let boxes = near.iter().map(|&i| self.boxes[i as usize]).collect();
-        View {
-            position: p,
-            near,
-            boxes,
-        }
+        let mut view = View::default();
+        self.move_view(&mut view, p);
+        view
+    }
+
+    /// [`Coverage::view`] into an existing view, reusing its buffers: for callers that check
+    /// from many positions in turn.
+    pub fn move_view(&self, view: &mut View, p: DVec2) {
+        view.position = p;
+        self.grid.near(
+            p,
+            self.scenario.camera.r_max + self.tol.length,
+            &mut view.near,
+        );
+        view.boxes.clear();
+        view.boxes
+            .extend(view.near.iter().map(|&i| self.boxes[i as usize]));
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index

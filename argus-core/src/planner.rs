@@ -6,7 +6,7 @@ use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
-use crate::sweep::{sweep_with, Configuration, HeadingRule};
+use crate::sweep::{sweep_reusing, Configuration, HeadingRule, SweepScratch};
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 use std::collections::BTreeMap;
@@ -268,7 +268,9 @@ pub fn select(
     let coverage = Coverage::new(scenario);
     let per_candidate: Vec<Vec<Configuration>> = candidates
         .par_iter()
-        .map(|c| sweep_with(&coverage, c.position, heading))
+        .map_init(SweepScratch::default, |scratch, c| {
+            sweep_reusing(&coverage, c.position, heading, scratch)
+        })
         .collect();
     let candidate_cover = per_candidate
         .iter()

@@ -11,7 +11,7 @@
 //! Every configuration returned has been re-checked with the coverage predicate at the heading
 //! exactly as a plan file stores it (degrees), so it is what `argus verify` will find.
 
-use crate::coverage::{Coverage, Span};
+use crate::coverage::{Coverage, Span, View};
 use crate::geometry::{normalize_pos, normalize_signed, polar};
 use glam::DVec2;
 use std::f64::consts::TAU;
@@ -84,60 +84,77 @@ pub fn sweep(coverage: &Coverage<'_>, p: DVec2) -> Vec<Configuration> {
 
 /// [`sweep`] with the heading of each configuration chosen by `rule`.
 pub fn sweep_with(coverage: &Coverage<'_>, p: DVec2, rule: HeadingRule) -> Vec<Configuration> {
+    sweep_reusing(coverage, p, rule, &mut SweepScratch::default())
+}
+
+/// The working memory of one sweep, kept between sweeps so that a thread sweeping many
+/// locations allocates it once. What it holds never changes a result.
+#[derive(Debug, Clone, Default)]
+pub struct SweepScratch {
+    view: View,
+    visible: Vec<Visible>,
+    arcs: Vec<(f64, f64)>,
+    members: Vec<Visible>,
+    offsets: Vec<f64>,
+    cliques: CliqueScratch,
+}
+
+/// [`sweep_with`], with its working memory in `scratch`.
+pub fn sweep_reusing(
+    coverage: &Coverage<'_>,
+    p: DVec2,
+    rule: HeadingRule,
+    scratch: &mut SweepScratch,
+) -> Vec<Configuration> {
     if coverage.inside_obstacle(p).is_some() {
         return Vec::new();
     }
-    let view = coverage.view(p);
+    let SweepScratch {
+        view,
+        visible,
+        arcs,
+        members,
+        offsets,
+        cliques,
+    } = scratch;
+    coverage.move_view(view, p);
     let targets = &coverage.scenario().targets;
-    let visible: Vec<Visible> = view
-        .targets(targets.len())
-        .filter_map(|t| {
-            coverage.visible(&view, t).map(|span| Visible {
-                target: t,
-                span,
-                bearing: polar(targets[t].midpoint() - p),
-            })
+    visible.clear();
+    visible.extend(view.targets(targets.len()).filter_map(|t| {
+        coverage.visible(view, t).map(|span| Visible {
+            target: t,
+            span,
+            bearing: polar(targets[t].midpoint() - p),
         })
-        .collect();
+    }));
     if visible.is_empty() {
         return Vec::new();
     }
-    let scenario = coverage.scenario();
-    let aov = scenario.camera.aov;
+    let aov = coverage.scenario().camera.aov;
     let tol = coverage.tolerance().angle;
     let mut out = Vec::new();
     if aov >= TAU - tol {
-        let heading = mean_direction(
-            p,
-            visible
-                .iter()
-                .map(|v| scenario.targets[v.target].midpoint()),
-        );
+        let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));
         push_configuration(coverage, p, heading, visible.iter().copied(), &mut out);
         return out;
     }
 
     // Heading arcs: start angle in [0, 2π) and length.
-    let arcs: Vec<(f64, f64)> = visible
-        .iter()
-        .map(|v| {
-            let len = (aov - v.span.width).max(0.0);
-            (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
-        })
-        .collect();
-    // Reused across cliques: the members of the current one, and the optimiser's scratch.
-    let mut members: Vec<Visible> = Vec::with_capacity(visible.len());
-    let mut scratch: Vec<f64> = Vec::with_capacity(visible.len());
-    arc_cliques(&arcs, |active, centre, half| {
+    arcs.clear();
+    arcs.extend(visible.iter().map(|v| {
+        let len = (aov - v.span.width).max(0.0);
+        (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
+    }));
+    cliques.visit(arcs, |active, centre, half| {
         members.clear();
         members.extend(
             visible
                 .iter()
-                .enumerate()
-                .filter(|(j, _)| active[*j])
-                .map(|(_, v)| *v),
+                .zip(active)
+                .filter(|(_, &a)| a)
+                .map(|(v, _)| *v),
         );
-        let offset = optimal_offset(&members, centre, half, rule, &mut scratch);
+        let offset = optimal_offset(members, centre, half, rule, offsets);
         let before = out.len();
         push_configuration(
             coverage,
@@ -172,34 +189,46 @@ pub fn sweep_with(coverage: &Coverage<'_>, p: DVec2, rule: HeadingRule) -> Vec<C
 /// assert!((cliques[0].1 - 0.75).abs() < 1e-12 && (cliques[0].2 - 0.25).abs() < 1e-12);
 /// assert_eq!(cliques[1].0, vec![false, false, true]);
 /// ```
-pub fn arc_cliques(arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)) {
-    if arcs.is_empty() {
-        return;
-    }
-    // Events: (angle, 0 = start / 1 = end, arc).
-    let mut events: Vec<(f64, u8, usize)> = Vec::with_capacity(arcs.len() * 2);
-    for (i, &(lo, len)) in arcs.iter().enumerate() {
-        events.push((lo, 0, i));
-        events.push((normalize_pos(lo + len), 1, i));
-    }
-    events.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
-    let wraps = |i: usize| arcs[i].0 + arcs[i].1 >= TAU;
-    let mut active: Vec<bool> = (0..arcs.len()).map(wraps).collect();
-    let last_end = events.iter().rposition(|e| e.1 == 1).unwrap_or(0);
-    let mut started = events[last_end + 1..].iter().any(|e| e.1 == 0);
-    for &(angle, kind, i) in &events {
-        if kind == 0 {
-            active[i] = true;
-            started = true;
-            continue;
+pub fn arc_cliques(arcs: &[(f64, f64)], visit: impl FnMut(&[bool], f64, f64)) {
+    CliqueScratch::default().visit(arcs, visit);
+}
+
+/// The buffers of [`arc_cliques`].
+#[derive(Debug, Clone, Default)]
+struct CliqueScratch {
+    /// (angle, 0 = start / 1 = end, arc).
+    events: Vec<(f64, u8, usize)>,
+    active: Vec<bool>,
+}
+
+impl CliqueScratch {
+    fn visit(&mut self, arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)) {
+        if arcs.is_empty() {
+            return;
         }
-        if started {
-            // Common arc of the clique around `angle`: as far back as the latest start, as far
-            // forward as the earliest end.
-            let mut back = f64::INFINITY;
-            let mut fwd = f64::INFINITY;
-            for (j, &(lo, len)) in arcs.iter().enumerate() {
-                if active[j] {
+        let CliqueScratch { events, active } = self;
+        events.clear();
+        for (i, &(lo, len)) in arcs.iter().enumerate() {
+            events.push((lo, 0, i));
+            events.push((normalize_pos(lo + len), 1, i));
+        }
+        events.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        active.clear();
+        active.extend(arcs.iter().map(|&(lo, len)| lo + len >= TAU));
+        let last_end = events.iter().rposition(|e| e.1 == 1).unwrap_or(0);
+        let mut started = events[last_end + 1..].iter().any(|e| e.1 == 0);
+        for &(angle, kind, i) in events.iter() {
+            if kind == 0 {
+                active[i] = true;
+                started = true;
+                continue;
+            }
+            if started {
+                // Common arc of the clique around `angle`: as far back as the latest start, as
+                // far forward as the earliest end.
+                let mut back = f64::INFINITY;
+                let mut fwd = f64::INFINITY;
+                for (&(lo, len), _) in arcs.iter().zip(active.iter()).filter(|(_, &a)| a) {
                     let b = if lo <= angle {
                         angle - lo
                     } else {
@@ -209,11 +238,11 @@ pub fn arc_cliques(arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)
                     back = back.min(b);
                     fwd = fwd.min(len - b);
                 }
+                visit(active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
+                started = false;
             }
-            visit(&active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
-            started = false;
+            active[i] = false;
         }
-        active[i] = false;
     }
 }
 
@@ -227,14 +256,20 @@ fn keep_maximal(mut configs: Vec<Configuration>) -> Vec<Configuration> {
             .cmp(&x.covers.len())
             .then(x.covers.cmp(&y.covers))
     });
-    let mut kept: Vec<Configuration> = Vec::with_capacity(configs.len());
-    for c in configs {
-        if !kept.iter().any(|k| is_subset(&c.covers, &k.covers)) {
-            kept.push(c);
+    // Compact in place: the first `kept` are the maximal ones found so far.
+    let mut kept = 0;
+    for i in 0..configs.len() {
+        if !configs[..kept]
+            .iter()
+            .any(|k| is_subset(&configs[i].covers, &k.covers))
+        {
+            configs.swap(kept, i);
+            kept += 1;
         }
     }
-    kept.sort_by(|x, y| x.covers.cmp(&y.covers));
-    kept
+    configs.truncate(kept);
+    configs.sort_by(|x, y| x.covers.cmp(&y.covers));
+    configs
 }
 
 /// Whether sorted `a` ⊆ sorted `b`.

@@ -6,7 +6,7 @@
 use glam::DVec2;
 
 /// Occluders near one camera position.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct View {
     pub(super) position: DVec2,
     /// Occluder indices within reach, ascending (targets first).
