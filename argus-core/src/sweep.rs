@@ -196,9 +196,33 @@ pub fn arc_cliques(arcs: &[(f64, f64)], visit: impl FnMut(&[bool], f64, f64)) {
 /// The buffers of [`arc_cliques`].
 #[derive(Debug, Clone, Default)]
 struct CliqueScratch {
-    /// (angle, 0 = start / 1 = end, arc).
-    events: Vec<(f64, u8, usize)>,
+    /// Events packed as [`event`] makes them, so that sorting compares integers.
+    events: Vec<u128>,
     active: Vec<bool>,
+}
+
+/// An arc's start (`kind` 0) or end (`kind` 1) at `angle` (in `[0, 2π)`, or −0), packed so that
+/// integer order is the sweep's order: by angle, starts before ends, then by arc.
+fn event(angle: f64, kind: u8, arc: usize) -> u128 {
+    let bits = angle.to_bits();
+    // Unsigned image of `f64::total_cmp`'s order.
+    let ordered = if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | 1 << 63
+    };
+    u128::from(ordered) << 64 | u128::from(kind) << 32 | arc as u128
+}
+
+/// The angle, kind and arc of a packed [`event`].
+fn unpack(e: u128) -> (f64, u8, usize) {
+    let ordered = (e >> 64) as u64;
+    let bits = if ordered >> 63 == 1 {
+        ordered & !(1 << 63)
+    } else {
+        !ordered
+    };
+    (f64::from_bits(bits), (e >> 32) as u8 & 1, e as u32 as usize)
 }
 
 impl CliqueScratch {
@@ -209,15 +233,16 @@ impl CliqueScratch {
         let CliqueScratch { events, active } = self;
         events.clear();
         for (i, &(lo, len)) in arcs.iter().enumerate() {
-            events.push((lo, 0, i));
-            events.push((normalize_pos(lo + len), 1, i));
+            events.push(event(lo, 0, i));
+            events.push(event(normalize_pos(lo + len), 1, i));
         }
-        events.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        // The keys are distinct, so the unstable sort's order is the only one.
+        events.sort_unstable();
         active.clear();
         active.extend(arcs.iter().map(|&(lo, len)| lo + len >= TAU));
-        let last_end = events.iter().rposition(|e| e.1 == 1).unwrap_or(0);
-        let mut started = events[last_end + 1..].iter().any(|e| e.1 == 0);
-        for &(angle, kind, i) in events.iter() {
+        let last_end = events.iter().rposition(|&e| unpack(e).1 == 1).unwrap_or(0);
+        let mut started = events[last_end + 1..].iter().any(|&e| unpack(e).1 == 0);
+        for (angle, kind, i) in events.iter().map(|&e| unpack(e)) {
             if kind == 0 {
                 active[i] = true;
                 started = true;
@@ -474,6 +499,27 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn packed_events_sort_as_angle_kind_arc_and_unpack_exactly() {
+        let angles = [-0.0, 0.0, 1e-300, 0.5, 0.5000000000000001, 3.0, TAU - 1e-15];
+        let mut plain = Vec::new();
+        for (k, &a) in angles.iter().enumerate() {
+            for kind in [1u8, 0] {
+                for arc in [7usize, 2] {
+                    plain.push((a, kind, arc + k));
+                }
+            }
+        }
+        let mut packed: Vec<u128> = plain.iter().map(|&(a, k, i)| event(a, k, i)).collect();
+        packed.sort_unstable();
+        plain.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        let unpacked: Vec<(f64, u8, usize)> = packed.into_iter().map(unpack).collect();
+        assert_eq!(unpacked.len(), plain.len());
+        for (u, p) in unpacked.iter().zip(&plain) {
+            assert_eq!((u.0.to_bits(), u.1, u.2), (p.0.to_bits(), p.1, p.2));
         }
     }
 
