@@ -76,21 +76,30 @@ impl SegmentGrid {
     /// Indices of segments whose bounding box comes within `r` of `p`, ascending, into `out`.
     pub fn near(&self, p: DVec2, r: f64, out: &mut Vec<u32>) {
         out.clear();
+        // A segment can sit in several cells: a bit per segment removes the repeats and
+        // gives the ascending order without sorting.
+        let mut found = vec![0u64; self.boxes.len().div_ceil(64)];
         let (x0, y0) = self.cell_of(p - DVec2::splat(r));
         let (x1, y1) = self.cell_of(p + DVec2::splat(r));
         for y in y0..=y1 {
-            for x in x0..=x1 {
-                for &i in &self.cells[y * self.nx + x] {
-                    let (lo, hi) = self.boxes[i as usize];
-                    let d = (lo - p).max(p - hi).max(DVec2::ZERO);
-                    if d.length_squared() <= r * r {
-                        out.push(i);
-                    }
+            for &i in self.cells[y * self.nx + x0..=y * self.nx + x1]
+                .iter()
+                .flatten()
+            {
+                let (lo, hi) = self.boxes[i as usize];
+                let d = (lo - p).max(p - hi).max(DVec2::ZERO);
+                if d.length_squared() <= r * r {
+                    found[i as usize / 64] |= 1 << (i % 64);
                 }
             }
         }
-        out.sort_unstable();
-        out.dedup();
+        for (w, &bits) in found.iter().enumerate() {
+            let mut bits = bits;
+            while bits != 0 {
+                out.push(w as u32 * 64 + bits.trailing_zeros());
+                bits &= bits - 1;
+            }
+        }
     }
 }
 

@@ -135,7 +135,7 @@ pub fn sweep_reusing(
     let mut out = Vec::new();
     if aov >= TAU - tol {
         let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));
-        push_configuration(coverage, p, heading, visible.iter().copied(), &mut out);
+        push_configuration(coverage, p, heading, visible, &mut out);
         return out;
     }
 
@@ -156,18 +156,12 @@ pub fn sweep_reusing(
         );
         let offset = optimal_offset(members, centre, half, rule, offsets);
         let before = out.len();
-        push_configuration(
-            coverage,
-            p,
-            centre + offset,
-            members.iter().copied(),
-            &mut out,
-        );
+        push_configuration(coverage, p, centre + offset, members, &mut out);
         // An optimised heading at the very edge of the arc may lose a member to rounding:
         // then the middle of the arc, which holds them all, is used.
         if offset != 0.0 && out.len() > before && out[before].covers.len() < members.len() {
             out.truncate(before);
-            push_configuration(coverage, p, centre, members.iter().copied(), &mut out);
+            push_configuration(coverage, p, centre, members, &mut out);
         }
     });
     keep_maximal(out)
@@ -313,17 +307,18 @@ struct Visible {
 }
 
 /// Round the heading to what a plan file stores, keep the members the predicate accepts at
-/// that heading, and record the configuration.
+/// that heading, and record the configuration. `members` are in ascending target order (that
+/// of the view), so the cover set is too.
 fn push_configuration(
     coverage: &Coverage<'_>,
     p: DVec2,
     heading: f64,
-    members: impl Iterator<Item = Visible>,
+    members: &[Visible],
     out: &mut Vec<Configuration>,
 ) {
     let heading_deg = normalize_signed(heading).to_degrees();
     let alpha = heading_deg.to_radians();
-    let mut covers = Vec::with_capacity(8);
+    let mut covers = Vec::with_capacity(members.len());
     let mut deviation = 0.0;
     for v in members {
         if coverage.in_view(v.span, alpha).is_ok() {
@@ -332,7 +327,7 @@ fn push_configuration(
         }
     }
     if !covers.is_empty() {
-        covers.sort_unstable();
+        debug_assert!(covers.is_sorted(), "members come in ascending target order");
         out.push(Configuration {
             position: p,
             heading_deg,
