@@ -227,6 +227,23 @@ pub struct Coverage<'s> {
     boxes: Vec<[f64; 4]>,
     grid: SegmentGrid,
     closed: Vec<usize>,
+    /// Per target, what every check of it reads, computed once.
+    prepared: Vec<Prepared>,
+}
+
+/// A target's quantities the predicate reads, computed once per scenario.
+#[derive(Debug, Clone, Copy)]
+struct Prepared {
+    /// The whole segment.
+    a: DVec2,
+    b: DVec2,
+    /// The feature segment `a'b'`.
+    fa: DVec2,
+    fb: DVec2,
+    midpoint: DVec2,
+    pose: DVec2,
+    /// The side of `a → b` the target faces.
+    front: Side,
 }
 
 impl<'s> Coverage<'s> {
@@ -257,6 +274,26 @@ impl<'s> Coverage<'s> {
             .filter(|(_, o)| o.closed && o.points.len() >= 3)
             .map(|(k, _)| k)
             .collect();
+        let prepared = scenario
+            .targets
+            .iter()
+            .map(|t| {
+                let feature = t.feature();
+                Prepared {
+                    a: t.a,
+                    b: t.b,
+                    fa: feature.a,
+                    fb: feature.b,
+                    midpoint: t.midpoint(),
+                    pose: t.pose,
+                    front: if t.faces_left() {
+                        Side::Left
+                    } else {
+                        Side::Right
+                    },
+                }
+            })
+            .collect();
         Coverage {
             scenario,
             tol: scenario.tolerance(),
@@ -264,6 +301,7 @@ impl<'s> Coverage<'s> {
             boxes,
             grid,
             closed,
+            prepared,
         }
     }
 
@@ -349,28 +387,22 @@ impl<'s> Coverage<'s> {
     fn placement_impl(&self, view: &View, t: usize, explain: bool) -> Result<Span, Failure> {
         let p = view.position;
         let cam = &self.scenario.camera;
-        let target = &self.scenario.targets[t];
-        let feature = target.feature();
-        let (fa, fb) = (feature.a, feature.b);
+        let target = &self.prepared[t];
+        let (fa, fb) = (target.fa, target.fb);
 
         let far = p.distance(fa).max(p.distance(fb));
         if far > cam.r_max + self.tol.length {
             return Err(Failure::TooFar { distance: far });
         }
         if cam.r_min > 0.0 {
-            let near_d = point_segment_distance(p, &feature);
+            let near_d = point_segment_distance(p, &Segment::new(fa, fb));
             if near_d < cam.r_min - self.tol.length {
                 return Err(Failure::TooClose { distance: near_d });
             }
         }
 
-        let wanted = if target.faces_left() {
-            Side::Left
-        } else {
-            Side::Right
-        };
-        let sight = p - target.midpoint();
-        if orient(target.a, target.b, p) != wanted {
+        let sight = p - target.midpoint;
+        if orient(target.a, target.b, p) != target.front {
             let angle = if explain {
                 angle_between(target.pose, sight)
             } else {
@@ -447,10 +479,15 @@ impl<'s> Coverage<'s> {
 /// Whether segment `s` has a point in the closed triangle `(p, qa, qb)` (counter-clockwise)
 /// other than points of the base `qa qb`, which lies on the target's line `base`.
 fn blocks(p: DVec2, qa: DVec2, qb: DVec2, base: (DVec2, DVec2), s: &Segment) -> bool {
-    // An occluder along the target's own line can touch the triangle only on its base.
-    if orient(base.0, base.1, s.a) == Side::On && orient(base.0, base.1, s.b) == Side::On {
-        return false;
-    }
+    meets_region(p, qa, qb, s)
+        // An occluder along the target's own line can touch the triangle only on its base
+        // (asked last: it is rarely the answer).
+        && !(orient(base.0, base.1, s.a) == Side::On && orient(base.0, base.1, s.b) == Side::On)
+}
+
+/// Whether segment `s` has a point in the closed triangle `(p, qa, qb)` (counter-clockwise)
+/// outside the base `qa qb`; [`blocks`] sets aside segments along the base's own line.
+fn meets_region(p: DVec2, qa: DVec2, qb: DVec2, s: &Segment) -> bool {
     // Sides of both end points against the three edges p→qa, qa→qb, qb→p.
     let side_a = [orient(p, qa, s.a), orient(qa, qb, s.a), orient(qb, p, s.a)];
     let side_b = [orient(p, qa, s.b), orient(qa, qb, s.b), orient(qb, p, s.b)];
