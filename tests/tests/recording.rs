@@ -51,6 +51,35 @@ fn positions(chunks: &[Chunk]) -> Vec<[f32; 3]> {
         .collect()
 }
 
+/// The labels of an entity's line strips, one per strip.
+fn strip_labels(chunks: &[Chunk]) -> Vec<String> {
+    chunks
+        .iter()
+        .flat_map(|c| {
+            c.iter_component::<rerun::components::Text>("LineStrips3D:labels".into())
+                .flat_map(|batch| {
+                    batch
+                        .iter()
+                        .map(|t| t.as_str().to_string())
+                        .collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// How many line strips an entity has.
+fn strip_count(chunks: &[Chunk]) -> usize {
+    chunks
+        .iter()
+        .flat_map(|c| {
+            c.iter_component::<rerun::components::LineStrip3D>("LineStrips3D:strips".into())
+                .map(|batch| batch.len())
+                .collect::<Vec<_>>()
+        })
+        .sum()
+}
+
 fn read_json(p: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
@@ -88,24 +117,23 @@ fn plan_recording_has_every_target_camera_and_route() {
         .filter(|k| k.starts_with("/world/targets/") && k.matches('/').count() == 3)
         .collect();
     assert_eq!(logged_targets.len(), targets.len(), "{logged_targets:?}");
+    // The outlines of each kind are one entity, every strip labelled with its target; with
+    // --debug-geometry the exact CPFs are drawn for any method.
+    let bcpf = strip_labels(&entities["/planner/bcpf"]);
+    let cpf = strip_labels(&entities["/planner/cpf"]);
+    let aov = strip_labels(&entities["/planner/aov"]);
+    assert_eq!(strip_count(&entities["/planner/bcpf"]), bcpf.len());
+    assert_eq!(aov.len(), targets.len(), "one AOV circle per target");
     for t in &targets {
         let chunks = &entities[&format!("/world/targets/{t}")];
         assert!(has_component(chunks, "LineStrips3D:strips"), "{t}");
-        assert!(entities.contains_key(&format!("/world/targets/{t}/facing")));
-        assert!(
-            entities.contains_key(&format!("/planner/bcpf/{t}")),
-            "bcpf of {t}"
-        );
-        // --debug-geometry draws the exact CPFs for any method.
-        let cpf = entities.get(&format!("/planner/cpf/{t}"));
-        assert!(
-            cpf.is_some_and(|c| has_component(c, "LineStrips3D:strips")),
-            "cpf of {t}"
-        );
-        assert!(
-            entities.contains_key(&format!("/planner/aov/{t}")),
-            "aov of {t}"
-        );
+        assert!(has_component(chunks, "Arrows3D:vectors"), "facing of {t}");
+        for (kind, labels) in [("bcpf", &bcpf), ("cpf", &cpf), ("aov", &aov)] {
+            assert!(labels.iter().any(|l| l == t), "{kind} of {t}");
+        }
+    }
+    for l in bcpf.iter().chain(&cpf).chain(&aov) {
+        assert!(targets.contains(&l.as_str()), "outline labelled {l}");
     }
     for o in scenario["obstacles"].as_array().unwrap() {
         assert!(entities.contains_key(&format!("/world/obstacles/{}", o["id"].as_str().unwrap())));
@@ -125,8 +153,13 @@ fn plan_recording_has_every_target_camera_and_route() {
             0.0,
         ];
         assert_eq!(pos, vec![want], "{id}");
-        assert!(entities.contains_key(&format!("/world/cameras/{id}/fov")));
-        assert!(entities.contains_key(&format!("/world/cameras/{id}/sightlines")));
+        // The wedge, then a sightline per covered target.
+        let covers = c["covers"].as_array().unwrap().len();
+        assert_eq!(
+            strip_count(&entities[&format!("/world/cameras/{id}")]),
+            1 + covers,
+            "{id}"
+        );
     }
     for r in plan["routes"].as_array().unwrap() {
         let d = r["drone"].as_str().unwrap();
@@ -264,8 +297,7 @@ fn plaza_recording_puts_cameras_at_their_altitude() {
     // Buildings are drawn with their walls: footprint, roof outline and vertical edges.
     let building = &entities["/world/obstacles/building1"];
     assert!(has_component(building, "LineStrips3D:strips"));
-    let solid = &entities["/world/obstacles/building1/solid"];
-    assert!(has_component(solid, "Mesh3D:triangle_indices"));
+    assert!(has_component(building, "Mesh3D:triangle_indices"));
     assert_eq!(plan["routes"].as_array().unwrap().len(), 3);
 }
 

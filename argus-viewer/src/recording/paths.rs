@@ -1,16 +1,17 @@
 //! Entity paths, chosen once: the tree a user navigates in the viewer.
 //!
 //! ```text
-//! world/targets/<id>            target segment (+ facing arrow, label), coloured by status
-//! world/obstacles/<id>          obstacle polyline
-//! world/cameras/<id>            camera position
-//! world/cameras/<id>/fov        field-of-view wedge
-//! world/cameras/<id>/sightlines lines to the targets it covers
+//! world/targets/<id>            target segment, label and facing arrow, coloured by status
+//! world/obstacles/<id>          obstacle polyline (and its solid, when it has a height)
+//! world/cameras/<id>            2D: camera position, field-of-view wedge and a sightline to
+//!                               each target it covers; 3D: position
+//! world/cameras/<id>/view       3D: the camera's frame and pinhole (the viewer draws the frustum)
+//! world/cameras/<id>/sightlines 3D: lines to the targets it covers
 //! world/routes/<drone>          fleet route, depot to depot
 //! world/depot                   the fleet's depot
-//! planner/bcpf/<target>         BCPF outline of each target
-//! planner/aov/<target>          AOV circle of each target (--debug-geometry)
-//! planner/cpf/<target>          exact CPF boundary (approx, exact; others with --debug-geometry)
+//! planner/bcpf                  BCPF outlines, each strip labelled with its target
+//! planner/aov                   AOV circles (--debug-geometry)
+//! planner/cpf                   exact CPF boundaries (approx, exact; others with --debug-geometry)
 //! planner/candidates            candidate locations, labelled with the targets they cover
 //! planner/greedy/pick           the configuration chosen at each greedy_step
 //! planner/greedy/newly_covered  the targets it newly covers
@@ -92,17 +93,9 @@ pub fn route(drone: &str) -> String {
     format!("world/routes/{drone}")
 }
 
-/// `planner/bcpf/<target>`.
-pub fn bcpf(id: &str) -> String {
-    format!("planner/bcpf/{id}")
-}
-
-/// `planner/cpf/<target>`.
-pub fn cpf(id: &str) -> String {
-    format!("planner/cpf/{id}")
-}
-
-/// `planner/aov/<target>`.
-pub fn aov(id: &str) -> String {
-    format!("planner/aov/{id}")
-}
+/// BCPF outlines of all targets, a strip labelled with its target per piece.
+pub const BCPF: &str = "planner/bcpf";
+/// Exact CPF boundaries of all targets (approx, exact; others with `--debug-geometry`).
+pub const CPF: &str = "planner/cpf";
+/// AOV circles of all targets (`--debug-geometry`).
+pub const AOV: &str = "planner/aov";

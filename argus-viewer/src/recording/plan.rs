@@ -36,19 +36,17 @@ impl Recording {
             let path = paths::camera(&cam.id);
             let p = cam.position.xy();
             let z = cam.position.z.unwrap_or(0.0);
-            rec.log_static(
-                path.as_str(),
-                &rerun::Points3D::new([at(p, z)])
-                    .with_colors([style::CAMERA])
-                    .with_radii([rerun::Radius::new_ui_points(6.0)])
-                    .with_labels([cam.id.as_str()]),
-            )
-            .map_err(log_err)?;
+            let point = rerun::Points3D::new([at(p, z)])
+                .with_colors([style::CAMERA])
+                .with_radii([rerun::Radius::new_ui_points(6.0)])
+                .with_labels([cam.id.as_str()]);
             if let Some(tilt) = cam.tilt_deg {
+                rec.log_static(path.as_str(), &point).map_err(log_err)?;
                 frustum(rec, &path, s, cam, tilt)?;
                 continue;
             }
-            // Wedge: the camera, out along the sector's edge, round the arc at r_max, back.
+            // The view as one set of strips: the wedge (the camera, out along the sector's
+            // edge, round the arc at r_max, back), then a sightline per covered target.
             let heading = cam.heading_deg.to_radians();
             let steps = 48;
             let mut wedge = vec![p3(p)];
@@ -57,20 +55,19 @@ impl Recording {
                 wedge.push(p3(p + DVec2::from_angle(a) * s.camera.r_max));
             }
             wedge.push(p3(p));
+            let strips = std::iter::once(wedge).chain(
+                cam.covers
+                    .iter()
+                    .filter_map(|id| s.target_index(id))
+                    .map(|t| vec![p3(p), p3(s.targets[t].midpoint())]),
+            );
+            // Position and view in one entity and one log call (the file's cost is per chunk).
             rec.log_static(
-                format!("{path}/fov"),
-                &rerun::LineStrips3D::new([wedge]).with_colors([style::FOV]),
-            )
-            .map_err(log_err)?;
-            let lines: Vec<[[f32; 3]; 2]> = cam
-                .covers
-                .iter()
-                .filter_map(|id| s.target_index(id))
-                .map(|t| [p3(p), p3(s.targets[t].midpoint())])
-                .collect();
-            rec.log_static(
-                format!("{path}/sightlines"),
-                &rerun::LineStrips3D::new(lines).with_colors([style::FOV]),
+                path.as_str(),
+                &[
+                    &point as &dyn rerun::AsComponents,
+                    &rerun::LineStrips3D::new(strips).with_colors([style::FOV]),
+                ],
             )
             .map_err(log_err)?;
         }
@@ -138,14 +135,12 @@ fn frustum(
     let aspect = (s.camera.aov * 0.5).tan() / (s.camera.vertical_aov * 0.5).tan();
     rec.log_static(
         format!("{path}/view"),
-        &rerun::Transform3D::from_translation_mat3x3(f32s(p), axes),
-    )
-    .map_err(log_err)?;
-    rec.log_static(
-        format!("{path}/view"),
-        &rerun::Pinhole::from_fov_and_aspect_ratio(s.camera.vertical_aov as f32, aspect as f32)
-            .with_camera_xyz(rerun::components::ViewCoordinates::RDF)
-            .with_image_plane_distance(reach as f32),
+        &[
+            &rerun::Transform3D::from_translation_mat3x3(f32s(p), axes) as &dyn rerun::AsComponents,
+            &rerun::Pinhole::from_fov_and_aspect_ratio(s.camera.vertical_aov as f32, aspect as f32)
+                .with_camera_xyz(rerun::components::ViewCoordinates::RDF)
+                .with_image_plane_distance(reach as f32),
+        ],
     )
     .map_err(log_err)?;
     let lines: Vec<[[f32; 3]; 2]> = centres.iter().map(|c| [f32s(p), f32s(*c)]).collect();

@@ -21,10 +21,13 @@ impl Recording {
     /// steps.
     pub fn planner(&self, s: &Scenario, plan: &Plan, trace: &Trace) -> Result<(), CliError> {
         let rec = self.stream();
+        // One entity per kind of outline, a strip labelled with its target's id per piece: the
+        // file's cost is per entity, and the outlines are hidden and shown together anyway.
+        let mut bcpf = Outlines::default();
+        let mut aov = Outlines::default();
         for t in &s.targets {
             let field = Bcpf::new(t, &s.camera);
-            let strips = outline(&field, s.camera.r_max);
-            self.outlines(&paths::bcpf(&t.id), strips, style::BCPF, 1.0)?;
+            bcpf.add(&t.id, outline(&field, s.camera.r_max));
             if self.options().debug_geometry && s.camera.aov < std::f64::consts::PI {
                 // The circle through a' and b' on which the feature spans exactly θ.
                 let f = t.feature();
@@ -37,23 +40,22 @@ impl Recording {
                         p3(centre + DVec2::from_angle(a) * radius)
                     })
                     .collect();
-                rec.log_static(
-                    paths::aov(&t.id).as_str(),
-                    &rerun::LineStrips3D::new([circle]).with_colors([style::AOV]),
-                )
-                .map_err(log_err)?;
+                aov.add(&t.id, vec![circle]);
             }
         }
+        self.outlines(paths::BCPF, bcpf, style::BCPF, 1.0)?;
+        self.outlines(paths::AOV, aov, style::AOV, 1.0)?;
         // The exact fields (occlusion areas cut out) are what approx and exact draw their
         // candidates from; for the samplers they are extra work, drawn on request.
         let comprehensive = matches!(plan.method.parse(), Ok(Method::Approx | Method::Exact));
         if comprehensive || self.options().debug_geometry {
             let coverage = Coverage::new(s);
+            let mut cpf = Outlines::default();
             for (t, target) in s.targets.iter().enumerate() {
-                let cpf = Cpf::new(&coverage, t);
-                let strips = cpf.boundary().iter().map(polyline).collect();
-                self.outlines(&paths::cpf(&target.id), strips, style::CPF, 1.5)?;
+                let field = Cpf::new(&coverage, t);
+                cpf.add(&target.id, field.boundary().iter().map(polyline).collect());
             }
+            self.outlines(paths::CPF, cpf, style::CPF, 1.5)?;
         }
         let labels: Vec<String> = trace
             .candidate_cover
@@ -111,24 +113,42 @@ impl Recording {
     }
 }
 
+/// The outlines of many targets' fields, drawn as one entity.
+#[derive(Default)]
+struct Outlines {
+    strips: Vec<Vec<[f32; 3]>>,
+    /// Per strip, the id of the target whose field it outlines.
+    labels: Vec<String>,
+}
+
+impl Outlines {
+    fn add(&mut self, target: &str, strips: Vec<Vec<[f32; 3]>>) {
+        self.labels
+            .extend(std::iter::repeat_n(target.to_string(), strips.len()));
+        self.strips.extend(strips);
+    }
+}
+
 impl Recording {
-    /// Log a field's outline (nothing when it is empty), static.
+    /// Log outlines (nothing when there are none), static; labels show on hover.
     fn outlines(
         &self,
         path: &str,
-        strips: Vec<Vec<[f32; 3]>>,
+        outlines: Outlines,
         colour: [u8; 4],
         radius_ui: f32,
     ) -> Result<(), CliError> {
-        if strips.is_empty() {
+        if outlines.strips.is_empty() {
             return Ok(());
         }
         self.stream()
             .log_static(
                 path,
-                &rerun::LineStrips3D::new(strips)
+                &rerun::LineStrips3D::new(outlines.strips)
                     .with_colors([colour])
-                    .with_radii([rerun::Radius::new_ui_points(radius_ui)]),
+                    .with_radii([rerun::Radius::new_ui_points(radius_ui)])
+                    .with_labels(outlines.labels)
+                    .with_show_labels(false),
             )
             .map_err(log_err)
     }

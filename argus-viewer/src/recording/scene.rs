@@ -39,20 +39,21 @@ impl Recording {
                 None => vec![p3(t.a), p3(t.b)],
             };
             let mid = (t.base + t.top()) * 0.5;
+            let arrow = (t.pose * (width as f64 * 0.6).max(0.3)).as_vec2();
+            // The segment and its facing arrow in one entity and one log call: the file's
+            // cost is per chunk, and a chunk is per entity and call.
             rec.log_static(
                 path.as_str(),
-                &rerun::LineStrips3D::new([outline])
-                    .with_colors([colour])
-                    .with_radii([rerun::Radius::new_ui_points(3.0)])
-                    .with_labels([t.id.as_str()]),
-            )
-            .map_err(log_err)?;
-            let arrow = (t.pose * (width as f64 * 0.6).max(0.3)).as_vec2();
-            rec.log_static(
-                format!("{path}/facing"),
-                &rerun::Arrows3D::from_vectors([[arrow.x, arrow.y, 0.0]])
-                    .with_origins([at(t.midpoint(), mid)])
-                    .with_colors([colour]),
+                &[
+                    &rerun::LineStrips3D::new([outline])
+                        .with_colors([colour])
+                        .with_radii([rerun::Radius::new_ui_points(3.0)])
+                        .with_labels([t.id.as_str()])
+                        as &dyn rerun::AsComponents,
+                    &rerun::Arrows3D::from_vectors([[arrow.x, arrow.y, 0.0]])
+                        .with_origins([at(t.midpoint(), mid)])
+                        .with_colors([colour]),
+                ],
             )
             .map_err(log_err)?;
         }
@@ -67,17 +68,18 @@ impl Recording {
                 strips.push(strips[0].iter().map(|p| [p[0], p[1], h as f32]).collect());
                 strips.extend(o.points.iter().map(|p| vec![p3(*p), at(*p, h)]));
             }
-            if let Some(h) = o.height {
-                rec.log_static(format!("{}/solid", paths::obstacle(&o.id)), &solid(o, h))
-                    .map_err(log_err)?;
+            let lines = rerun::LineStrips3D::new(strips)
+                .with_colors([style::OBSTACLE])
+                .with_radii([rerun::Radius::new_ui_points(2.0)])
+                .with_labels([o.id.as_str()]);
+            let path = paths::obstacle(&o.id);
+            match o.height {
+                Some(h) => rec.log_static(
+                    path.as_str(),
+                    &[&lines as &dyn rerun::AsComponents, &solid(o, h)],
+                ),
+                None => rec.log_static(path.as_str(), &lines),
             }
-            rec.log_static(
-                paths::obstacle(&o.id).as_str(),
-                &rerun::LineStrips3D::new(strips)
-                    .with_colors([style::OBSTACLE])
-                    .with_radii([rerun::Radius::new_ui_points(2.0)])
-                    .with_labels([o.id.as_str()]),
-            )
             .map_err(log_err)?;
         }
         Ok(())
