@@ -10,6 +10,7 @@ use argus_core::geometry::Curve;
 use argus_core::Coverage;
 use argus_core::{Method, Plan, Scenario, Trace};
 use glam::DVec2;
+use rayon::prelude::*;
 
 /// Points per metre at which a BCPF curve is tested for membership of the field.
 const OUTLINE_SAMPLES_PER_M: f64 = 8.0;
@@ -25,9 +26,14 @@ impl Recording {
         // file's cost is per entity, and the outlines are hidden and shown together anyway.
         let mut bcpf = Outlines::default();
         let mut aov = Outlines::default();
-        for t in &s.targets {
-            let field = Bcpf::new(t, &s.camera);
-            bcpf.add(&t.id, outline(&field, s.camera.r_max));
+        // Tracing an outline tests membership densely: one target per task.
+        let traced: Vec<Vec<Vec<[f32; 3]>>> = s
+            .targets
+            .par_iter()
+            .map(|t| outline(&Bcpf::new(t, &s.camera), s.camera.r_max))
+            .collect();
+        for (t, strips) in s.targets.iter().zip(traced) {
+            bcpf.add(&t.id, strips);
             if self.options().debug_geometry && s.camera.aov < std::f64::consts::PI {
                 // The circle through a' and b' on which the feature spans exactly θ.
                 let f = t.feature();
@@ -51,9 +57,15 @@ impl Recording {
         if comprehensive || self.options().debug_geometry {
             let coverage = Coverage::new(s);
             let mut cpf = Outlines::default();
-            for (t, target) in s.targets.iter().enumerate() {
-                let field = Cpf::new(&coverage, t);
-                cpf.add(&target.id, field.boundary().iter().map(polyline).collect());
+            let traced: Vec<Vec<Vec<[f32; 3]>>> = (0..s.targets.len())
+                .into_par_iter()
+                .map(|t| {
+                    let field = Cpf::new(&coverage, t);
+                    field.boundary().iter().map(polyline).collect()
+                })
+                .collect();
+            for (target, strips) in s.targets.iter().zip(traced) {
+                cpf.add(&target.id, strips);
             }
             self.outlines(paths::CPF, cpf, style::CPF, 1.5)?;
         }
