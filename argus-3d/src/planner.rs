@@ -9,7 +9,7 @@ use crate::sweep::{sweep, Configuration3};
 use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
 use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
-use argus_core::geometry::normalize_signed;
+use argus_core::geometry::{normalize_signed, point_segment_distance, winding_number, Segment};
 use argus_core::planner::{failure_key, tally};
 use argus_core::set_cover::{greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
@@ -32,6 +32,11 @@ pub struct Options {
     /// How far inside every limit candidates and poses are placed, so that a drone a little
     /// off its planned pose still covers its targets.
     pub margin: Margin,
+    /// How far a camera stays from every wall, roof edge and person, metres (default 1): a
+    /// drone is not a point, and one planned 0.3 m from a wall hits it. A candidate is dropped
+    /// when a wall's footprint comes within this distance horizontally while the wall reaches
+    /// within it of the altitude. 0 keeps every candidate, as the paper's model has them.
+    pub standoff_m: f64,
 }
 
 impl Default for Options {
@@ -41,6 +46,7 @@ impl Default for Options {
             eps_r: None,
             timings: false,
             margin: Margin::default(),
+            standoff_m: 1.0,
         }
     }
 }
@@ -277,17 +283,43 @@ pub fn candidates(coverage: &Coverage3<'_>, options: &Options) -> Vec<Candidate3
                 eps_a: options.eps_a,
                 eps_r: options.eps_r,
             };
+            let mut near = Vec::new();
             sampling
                 .sample(&scenario.targets[t], &cam)
                 .into_iter()
-                .map(|p| Candidate3 {
-                    position: p.extend(h),
+                .map(|p| p.extend(h))
+                .filter(|&p| clear_of_walls(coverage, p, options.standoff_m, &mut near))
+                .map(|position| Candidate3 {
+                    position,
                     source: t,
                 })
                 .collect()
         })
         .collect();
     per_job.into_iter().flatten().collect()
+}
+
+/// Whether a drone at `p` keeps `standoff` from every wall (obstacles' and targets'): no wall
+/// both within `standoff` horizontally and reaching within `standoff` of `p`'s height. `near`
+/// is scratch.
+fn clear_of_walls(coverage: &Coverage3<'_>, p: DVec3, standoff: f64, near: &mut Vec<u32>) -> bool {
+    if standoff <= 0.0 {
+        return true;
+    }
+    let q = p.truncate();
+    coverage.walls_near(q, standoff, near);
+    let walls_clear = near.iter().all(|&w| {
+        let r = &coverage.scene().walls[w as usize].rect;
+        let beside = r.z0 < p.z + standoff && r.z1 > p.z - standoff;
+        !(beside && point_segment_distance(q, &Segment::new(r.a, r.b)) < standoff)
+    });
+    // Nor just above a roof.
+    let over_roof = coverage.scenario().obstacles.iter().any(|o| {
+        o.closed
+            && o.height.is_some_and(|h| p.z < h + standoff)
+            && winding_number(&o.points, q) != 0
+    });
+    walls_clear && !over_roof
 }
 
 /// The 2D camera of one slice for one target: the horizontal ranges of [`ranges`].

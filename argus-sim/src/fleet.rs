@@ -4,7 +4,7 @@
 use crate::controller::Setpoint;
 use crate::mission::{cameras_in, pad, Leg, MissionError, Task};
 use crate::simulate::{Checker, Event, Phase, Replan, SimOptions, SimReport};
-use crate::surveil::{choose, offers, tasks_to, travel, Offer};
+use crate::surveil::{choose, offers, tasks_to, travel, Offer, KEEP_M};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
 use glam::DVec3;
@@ -181,7 +181,25 @@ impl Fleet<'_> {
                 .collect();
             costs.push(row?);
         }
-        let matched = argus_mtsp::assign(&costs).expect("path lengths are finite");
+        // Taking over what another drone holds, or anything new, costs KEEP_M more than
+        // keeping one's own.
+        let priced: Vec<Vec<f64>> = alive
+            .iter()
+            .zip(&costs)
+            .map(|(&k, row)| {
+                row.iter()
+                    .zip(&chosen)
+                    .map(|(&d, &c)| {
+                        if all[c].holder == Some(k) {
+                            d
+                        } else {
+                            d + KEEP_M
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let matched = argus_mtsp::assign(&priced).expect("path lengths are finite");
         let mut assigned = vec![None; n];
         let (mut travelled, mut kept) = (0.0, 0);
         for (i, &k) in alive.iter().enumerate() {

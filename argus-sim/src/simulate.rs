@@ -702,11 +702,18 @@ fn run(
                 let what = name_of(other);
                 if touching.insert((k, what.clone())) {
                     report.collisions.push((k, what.clone()));
+                    let p = world.bodies[d.0].translation();
                     report.events.push(Event {
                         t,
                         drone: Some(k),
                         kind: "collision",
-                        text: format!("d{} hit {what}", k + 1),
+                        text: format!(
+                            "d{} hit {what} at ({:.1}, {:.1}, {:.1})",
+                            k + 1,
+                            p.x,
+                            p.y,
+                            p.z
+                        ),
                     });
                 }
             }

@@ -23,6 +23,11 @@ pub const TRACK_RADIUS_M: f64 = 6.0;
 /// as many targets not yet covered: a new one must cover `1 + HOLD_BONUS` times as many.
 pub const HOLD_BONUS: f64 = 1.0;
 
+/// How much shorter, in total, the travel of a matching must be for a drone to give up the
+/// configuration it holds or flies to for another drone to take over, m: without it, drones
+/// that left the depot together swap their destinations over centimetres of difference.
+pub const KEEP_M: f64 = 10.0;
+
 /// A new configuration within this distance of a drone, with a clear straight way there, is
 /// reached by sliding across at its altitude; farther ones by the climb-over path in the
 /// drone's cruise layer (which keeps transits of different drones apart), m.

@@ -661,12 +661,14 @@ fn run_summary(r: &argus_sim::SimReport, wall_s: f64) -> String {
     for e in r
         .events
         .iter()
-        .filter(|e| matches!(e.kind, "failure" | "reroute"))
+        .filter(|e| matches!(e.kind, "failure" | "reroute" | "collision"))
     {
-        text.push_str(&format!("  {:.1} s {}: {}\n", e.t, e.kind, e.text));
-    }
-    for (k, what) in &r.collisions {
-        text.push_str(&format!("  COLLISION: d{} hit {what}\n", k + 1));
+        let kind = if e.kind == "collision" {
+            "COLLISION"
+        } else {
+            e.kind
+        };
+        text.push_str(&format!("  {:.1} s {kind}: {}\n", e.t, e.text));
     }
     text
 }
