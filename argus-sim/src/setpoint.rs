@@ -12,20 +12,31 @@ pub const SEPARATION_M: f64 = 1.2;
 /// How far ahead drones' positions are extrapolated to find conflicts, s.
 pub const LOOKAHEAD_S: f64 = 0.5;
 
+/// Of two drones in conflict, the one keeping its way brakes while it closes on the other
+/// faster than this, m/s.
+pub const CLOSING_MPS: f64 = 0.5;
+
 /// Keep flying drones apart: where two drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to
 /// [`SEPARATION_M`] from the other, away from it (or along a turn of that when the way is not
-/// [`crate::surveil::clear`]), else upwards, and held there; its task moves its setpoint back once the conflict is over. Cruise layers keep
+/// [`crate::surveil::clear`]), else upwards, and held there, while the other brakes where it is
+/// if it closes on the first faster than [`CLOSING_MPS`]; their tasks move the setpoints on
+/// once the conflict is over. Cruise layers keep
 /// transits apart already; this catches what they do not: slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
 /// lag their setpoints after a sharp turn.
 pub(crate) fn separate(
     setpoints: &mut [Setpoint],
-    positions: &[Option<DVec3>],
+    motion: &[Option<(DVec3, DVec3)>],
     flying: &[bool],
     now: &Scenario,
 ) {
+    // Where each drone will be in LOOKAHEAD_S at its present velocity.
+    let positions: Vec<Option<DVec3>> = motion
+        .iter()
+        .map(|m| m.map(|(p, v)| p + v * LOOKAHEAD_S))
+        .collect();
     let close = |a: DVec3, b: DVec3| {
         a.truncate().distance(b.truncate()) < SEPARATION_M && (a.z - b.z).abs() < SEPARATION_M
     };
@@ -60,6 +71,15 @@ pub(crate) fn separate(
             };
             // Hold there: no feed-forward carrying it on into the other.
             setpoints[k].velocity = DVec3::ZERO;
+            // The other keeps its way but does not press on into the one giving way: it
+            // brakes where it is while it closes on it faster than CLOSING_MPS (a drone
+            // tracking its targets at 4 m/s otherwise runs into it before it is aside).
+            if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
+                if vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
+                    setpoints[j].position = pj;
+                    setpoints[j].velocity = DVec3::ZERO;
+                }
+            }
         }
     }
 }

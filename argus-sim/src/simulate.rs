@@ -6,7 +6,7 @@
 use crate::controller::{control, Gains, Setpoint, State};
 use crate::fleet::Fleet;
 use crate::mission::{homeward, missions, pad, MissionError, Task};
-use crate::setpoint::{approach, separate, LANDING_MPS, LOOKAHEAD_S};
+use crate::setpoint::{approach, separate, LANDING_MPS};
 use crate::surveil::{Offer, Surveillance};
 use crate::vehicle::Vehicle;
 use argus_3d::{Coverage3, Pose3};
@@ -633,12 +633,11 @@ fn run(
             .map(|p| matches!(p, Phase::Task { .. }))
             .collect();
         if o.separation {
-            // Where each drone will be in LOOKAHEAD_S at its present velocity.
-            let positions: Vec<Option<DVec3>> = states
+            let motion: Vec<Option<(DVec3, DVec3)>> = states
                 .iter()
-                .map(|x| x.map(|x| x.position + x.velocity * LOOKAHEAD_S))
+                .map(|x| x.map(|x| (x.position, x.velocity)))
                 .collect();
-            separate(&mut setpoints, &positions, &flying, &now);
+            separate(&mut setpoints, &motion, &flying, &now);
         }
         for k in 0..n {
             airborne[k] = None;
