@@ -56,6 +56,27 @@ fn drones(s: &Scenario, altitudes: Altitudes) -> (usize, usize) {
     (p.cameras.len(), p.uncoverable.len())
 }
 
+/// The plaza of `seed`, people in `groups` groups (0: spread out).
+fn generated(seed: u64, groups: usize) -> Scenario {
+    let file = plaza(&PlazaOptions {
+        seed,
+        groups,
+        ..Default::default()
+    })
+    .expect("the default plaza fits");
+    validate_scenario(&file, "plaza").expect("generated plazas are valid")
+}
+
+/// One flying altitude.
+fn single(h: f64) -> Altitudes {
+    Altitudes {
+        min: h,
+        max: h,
+        step: 1.0,
+        preferred: None,
+    }
+}
+
 fn main() {
     let seeds: u64 = std::env::args()
         .nth(1)
@@ -73,19 +94,7 @@ fn main() {
     println!("|---|---|---|---|---|---|");
     let mut totals = [0usize; 5];
     for seed in 1..=seeds {
-        let file = plaza(&PlazaOptions {
-            seed,
-            groups,
-            ..Default::default()
-        })
-        .expect("the default plaza fits");
-        let s = validate_scenario(&file, "plaza").expect("generated plazas are valid");
-        let single = |h: f64| Altitudes {
-            min: h,
-            max: h,
-            step: 1.0,
-            preferred: None,
-        };
+        let s = generated(seed, groups);
         let band = drones(&s, s.altitudes);
         let (best_h, best) = s
             .altitudes
@@ -134,28 +143,14 @@ fn main() {
         println!("|---|---|---|");
         let (mut band_total, mut single_total) = (0, 0);
         for seed in 1..=seeds {
-            let file = plaza(&PlazaOptions {
-                seed,
-                groups,
-                ..Default::default()
-            })
-            .expect("the default plaza fits");
-            let s = validate_scenario(&file, "plaza").expect("generated plazas are valid");
+            let s = generated(seed, groups);
             let proven = |(n, p): (usize, bool)| if p { n.to_string() } else { format!("≤ {n}") };
             let band = optimum(&s, s.altitudes);
             let (h, single) = s
                 .altitudes
                 .levels()
                 .into_iter()
-                .map(|h| {
-                    let one = Altitudes {
-                        min: h,
-                        max: h,
-                        step: 1.0,
-                        preferred: None,
-                    };
-                    (h, optimum(&s, one))
-                })
+                .map(|h| (h, optimum(&s, single(h))))
                 .min_by_key(|&(_, (n, _))| n)
                 .expect("at least one altitude");
             println!(

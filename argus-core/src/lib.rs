@@ -37,6 +37,7 @@ pub mod file;
 pub mod generate;
 pub mod geometry;
 pub mod model;
+mod order;
 pub mod planner;
 pub mod point;
 pub mod set_cover;

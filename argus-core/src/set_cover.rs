@@ -34,15 +34,8 @@ impl Entry {
     /// Gains and indices are below 2³² (an index is a position in a slice of sets, each at
     /// least 16 bytes; a gain is at most the universe).
     fn new(gain: usize, cost: f64, index: usize) -> Self {
-        let bits = cost.to_bits();
-        // Unsigned image of the total order of f64: flip the sign bit of positives, all bits
-        // of negatives.
-        let ordered = if bits >> 63 == 1 {
-            !bits
-        } else {
-            bits | 1 << 63
-        };
-        Entry((gain as u128) << 96 | u128::from(!ordered) << 32 | u128::from(!(index as u32)))
+        let cost = crate::order::key(cost);
+        Entry((gain as u128) << 96 | u128::from(!cost) << 32 | u128::from(!(index as u32)))
     }
 
     #[cfg(test)]

@@ -198,25 +198,13 @@ struct CliqueScratch {
 /// An arc's start (`kind` 0) or end (`kind` 1) at `angle` (in `[0, 2π)`, or −0), packed so that
 /// integer order is the sweep's order: by angle, starts before ends, then by arc.
 fn event(angle: f64, kind: u8, arc: usize) -> u128 {
-    let bits = angle.to_bits();
-    // Unsigned image of `f64::total_cmp`'s order.
-    let ordered = if bits >> 63 == 1 {
-        !bits
-    } else {
-        bits | 1 << 63
-    };
-    u128::from(ordered) << 64 | u128::from(kind) << 32 | arc as u128
+    u128::from(crate::order::key(angle)) << 64 | u128::from(kind) << 32 | arc as u128
 }
 
 /// The angle, kind and arc of a packed [`event`].
 fn unpack(e: u128) -> (f64, u8, usize) {
-    let ordered = (e >> 64) as u64;
-    let bits = if ordered >> 63 == 1 {
-        ordered & !(1 << 63)
-    } else {
-        !ordered
-    };
-    (f64::from_bits(bits), (e >> 32) as u8 & 1, e as u32 as usize)
+    let angle = crate::order::from_key((e >> 64) as u64);
+    (angle, (e >> 32) as u8 & 1, e as u32 as usize)
 }
 
 impl CliqueScratch {
