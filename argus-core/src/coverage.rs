@@ -351,6 +351,25 @@ impl<'s> Coverage<'s> {
 
     /// [`Coverage::view`] into an existing view, reusing its buffers: for callers that check
     /// from many positions in turn.
+    ///
+    /// ```
+    /// use argus_core::{Camera, Coverage, Scenario, Target};
+    /// use glam::DVec2;
+    /// let s = Scenario {
+    ///     name: "one".into(),
+    ///     camera: Camera::new_deg(90.0, 5.0),
+    ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
+    ///     obstacles: vec![],
+    ///     fleet: None,
+    ///     altitudes: Default::default(),
+    ///     tracks: Vec::new(),
+    /// };
+    /// let coverage = Coverage::new(&s);
+    /// let mut view = coverage.view(DVec2::new(0.5, 2.0));
+    /// assert!(coverage.visible(&view, 0).is_some());
+    /// coverage.move_view(&mut view, DVec2::new(0.5, -2.0)); // behind it now
+    /// assert!(coverage.visible(&view, 0).is_none());
+    /// ```
     pub fn move_view(&self, view: &mut View, p: DVec2) {
         view.position = p;
         self.grid.near(

@@ -100,6 +100,28 @@ pub struct SweepScratch {
 }
 
 /// [`sweep_with`], with its working memory in `scratch`.
+///
+/// ```
+/// use argus_core::sweep::{sweep_reusing, sweep_with, HeadingRule, SweepScratch};
+/// use argus_core::{Camera, Coverage, Scenario, Target};
+/// use glam::DVec2;
+/// let s = Scenario {
+///     name: "one".into(),
+///     camera: Camera::new_deg(90.0, 5.0),
+///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
+///     obstacles: vec![],
+///     fleet: None,
+///     altitudes: Default::default(),
+///     tracks: Vec::new(),
+/// };
+/// let coverage = Coverage::new(&s);
+/// let mut scratch = SweepScratch::default();
+/// for x in [0.0, 0.5, 1.0] {
+///     let p = DVec2::new(x, 2.0);
+///     let reused = sweep_reusing(&coverage, p, HeadingRule::F1, &mut scratch);
+///     assert_eq!(reused, sweep_with(&coverage, p, HeadingRule::F1));
+/// }
+/// ```
 pub fn sweep_reusing(
     coverage: &Coverage<'_>,
     p: DVec2,
