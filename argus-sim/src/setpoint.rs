@@ -106,3 +106,56 @@ pub(crate) fn approach(sp: &mut Setpoint, goal: DVec3, speed: f64, dt: f64) -> b
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argus_core::{Camera, Scenario};
+
+    fn open_ground() -> Scenario {
+        Scenario {
+            name: "open".into(),
+            camera: Camera::new_deg(90.0, 10.0),
+            targets: vec![],
+            obstacles: vec![],
+            fleet: None,
+            altitudes: Default::default(),
+            tracks: Vec::new(),
+        }
+    }
+
+    fn at(x: f64, v: f64) -> Setpoint {
+        Setpoint {
+            position: DVec3::new(x, 0.0, 4.0),
+            velocity: DVec3::new(v, 0.0, 0.0),
+            yaw: 0.0,
+        }
+    }
+
+    #[test]
+    fn of_two_drones_closing_one_steps_aside_and_the_other_brakes() {
+        // d0 flies at 4 m/s towards d1, which hovers 2.5 m ahead; both setpoints lie ahead.
+        let mut setpoints = [at(10.0, 4.0), at(2.5, 0.0)];
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
+            Some((DVec3::new(2.5, 0.0, 4.0), DVec3::ZERO)),
+        ];
+        separate(&mut setpoints, &motion, &[true, true], &open_ground());
+        // d1 (the higher index) gives way: SEPARATION_M from d0's position 0.5 s ahead.
+        let aside = setpoints[1].position - DVec3::new(2.0, 0.0, 4.0);
+        assert!((aside.length() - SEPARATION_M).abs() < 1e-9, "{aside}");
+        assert_eq!(setpoints[1].velocity, DVec3::ZERO);
+        // d0 keeps its way but brakes where it is instead of pressing on into d1.
+        assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0));
+        assert_eq!(setpoints[0].velocity, DVec3::ZERO);
+
+        // Moving away (or slower than CLOSING_MPS), d0 is left alone.
+        let mut setpoints = [at(-10.0, -4.0), at(0.5, 0.0)];
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(-0.2, 0.0, 0.0))),
+            Some((DVec3::new(0.5, 0.0, 4.0), DVec3::ZERO)),
+        ];
+        separate(&mut setpoints, &motion, &[true, true], &open_ground());
+        assert_eq!(setpoints[0].position, DVec3::new(-10.0, 0.0, 4.0));
+    }
+}
