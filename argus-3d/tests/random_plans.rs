@@ -45,9 +45,36 @@ fn every_plan_of_100_random_3d_scenarios_verifies() {
         let v = verify(&s, &p);
         assert!(v.passed(), "seed {seed}: {}", v.report(&s, &p));
         assert_eq!(v.covered() + p.uncoverable.len(), s.targets.len());
+        let standoff = Options::default().standoff_m;
         for c in &p.cameras {
             let z = c.position.z.expect("3D cameras have an altitude");
             assert!(z >= s.altitudes.min - 1e-9 && z <= s.altitudes.max + 1e-9);
+            // The drone keeps its standoff from every wall, person and roof it is level with.
+            let q = c.position.xy();
+            let walls = s.obstacles.iter().flat_map(|o| {
+                o.edges()
+                    .map(|e| (e, 0.0, o.height.unwrap_or(f64::INFINITY)))
+            });
+            let people = s.targets.iter().map(|t| (t.segment(), t.base, t.top()));
+            for (seg, z0, z1) in walls.chain(people) {
+                if z0 < z + standoff && z1 > z - standoff {
+                    let d = argus_core::geometry::point_segment_distance(q, &seg);
+                    assert!(
+                        d >= standoff - 1e-9,
+                        "seed {seed}: {} {d} m from a wall",
+                        c.id
+                    );
+                }
+            }
+            for o in s.obstacles.iter().filter(|o| o.closed) {
+                let roof = o.height.unwrap_or(f64::INFINITY);
+                let over = argus_core::geometry::winding_number(&o.points, q) != 0;
+                assert!(
+                    !(over && z < roof + standoff),
+                    "seed {seed}: {} on a roof",
+                    c.id
+                );
+            }
         }
         cameras += p.cameras.len();
         targets += s.targets.len();
