@@ -1,6 +1,7 @@
 //! The slice planner (paper §8.1): one 2D problem per flying altitude, candidates from the
 //! foundation's BCPF sampler, a pan-tilt sweep at each, configurations merged across altitudes,
-//! greedy set cover, then pan-tilt optimisation of the chosen cameras.
+//! greedy set cover (over the band and over each altitude's share of it, the fewest cameras
+//! winning), then pan-tilt optimisation of the chosen cameras.
 
 use crate::coverage::{Coverage3, Pose3};
 use crate::scene::Rect;
@@ -192,7 +193,7 @@ fn plan_impl(
         .flat_map_iter(|c| sweep(&coverage, &view, c.position))
         .collect();
     let swept = configurations.len();
-    let kept = merge(&coverage, configurations);
+    let (kept, found) = merge(&coverage, configurations);
     let sets: Vec<CandidateSet<'_>> = kept
         .iter()
         .map(|c| CandidateSet {
@@ -201,7 +202,7 @@ fn plan_impl(
         })
         .collect();
     let n = scenario.targets.len();
-    let chosen = greedy(n, &sets);
+    let chosen = select(n, &found, &sets);
     let set_system = with_sets.then(|| {
         let mut sets = SetSystem::new(scenario);
         for c in &kept {
@@ -335,16 +336,21 @@ fn slice_camera(camera: &Camera, rect: &Rect, h: f64) -> Option<Camera> {
 /// Merge the slices: one configuration per cover set, the one nearest the preferred altitude
 /// (else the lowest), then the least deviation, then the earliest; each then checked exactly,
 /// keeping only the targets [`Coverage3::check`] accepts.
-fn merge(coverage: &Coverage3<'_>, configurations: Vec<Configuration3>) -> Vec<Configuration3> {
+fn merge(
+    coverage: &Coverage3<'_>,
+    configurations: Vec<Configuration3>,
+) -> (Vec<Configuration3>, Vec<Vec<f64>>) {
     let preferred = coverage.scenario().altitudes.preferred;
     let rank = |c: &Configuration3| match preferred {
         Some(h) => (c.position.z - h).abs(),
         None => c.position.z,
     };
-    let mut best: HashMap<&[u32], usize> = HashMap::new();
+    // Per cover set: the configuration kept, and every altitude it was found at.
+    let mut best: HashMap<&[u32], (usize, Vec<f64>)> = HashMap::new();
     for (i, c) in configurations.iter().enumerate() {
+        let z = c.position.z;
         best.entry(&c.covers)
-            .and_modify(|j| {
+            .and_modify(|(j, found)| {
                 let o = &configurations[*j];
                 let better = rank(c)
                     .total_cmp(&rank(o))
@@ -353,14 +359,17 @@ fn merge(coverage: &Coverage3<'_>, configurations: Vec<Configuration3>) -> Vec<C
                 if better {
                     *j = i;
                 }
+                if !found.contains(&z) {
+                    found.push(z);
+                }
             })
-            .or_insert(i);
+            .or_insert((i, vec![z]));
     }
-    let mut distinct: Vec<usize> = best.into_values().collect();
-    distinct.sort_unstable();
+    let mut distinct: Vec<(usize, Vec<f64>)> = best.into_values().collect();
+    distinct.sort_unstable_by_key(|d| d.0);
     distinct
-        .par_iter()
-        .filter_map(|&i| {
+        .into_par_iter()
+        .filter_map(|(i, found)| {
             let c = &configurations[i];
             let pose = c.pose();
             let covers: Vec<u32> = c
@@ -369,13 +378,61 @@ fn merge(coverage: &Coverage3<'_>, configurations: Vec<Configuration3>) -> Vec<C
                 .copied()
                 .filter(|&t| coverage.check(&pose, t as usize).is_ok())
                 .collect();
-            (!covers.is_empty()).then(|| Configuration3 {
-                deviation: coverage.deviation(&pose, &covers),
-                covers,
-                ..c.clone()
+            (!covers.is_empty()).then(|| {
+                let kept = Configuration3 {
+                    deviation: coverage.deviation(&pose, &covers),
+                    covers,
+                    ..c.clone()
+                };
+                (kept, found)
             })
         })
-        .collect()
+        .unzip()
+}
+
+/// Greedy over the whole band, and over the configurations each single altitude offers (those
+/// whose cover set was found at that altitude): the fewest cameras that cover as much as the
+/// band's greedy win, the band on ties. Greedy over the merged slices can need more cameras
+/// than over one of them, its early picks mixing altitudes; this way the band needs no more
+/// than greedy over any one altitude's share of its configurations. `found` holds, per set,
+/// the altitudes its cover set was found at.
+fn select(n: usize, found: &[Vec<f64>], sets: &[CandidateSet<'_>]) -> Vec<usize> {
+    let mut levels: Vec<f64> = found.iter().flatten().copied().collect();
+    levels.sort_by(f64::total_cmp);
+    levels.dedup();
+    let band = greedy(n, sets);
+    if levels.len() < 2 {
+        return band;
+    }
+    let covered = |chosen: &[usize]| {
+        let mut seen = vec![false; n];
+        for &i in chosen {
+            for &t in sets[i].elements {
+                seen[t as usize] = true;
+            }
+        }
+        seen.into_iter().filter(|&c| c).count()
+    };
+    let all = covered(&band);
+    let singles: Vec<Vec<usize>> = levels
+        .par_iter()
+        .map(|h| {
+            let at: Vec<usize> = (0..sets.len()).filter(|&i| found[i].contains(h)).collect();
+            let subset: Vec<CandidateSet<'_>> = at.iter().map(|&i| sets[i]).collect();
+            let chosen: Vec<usize> = greedy(n, &subset).into_iter().map(|k| at[k]).collect();
+            chosen
+        })
+        .collect();
+    singles
+        .into_iter()
+        .filter(|chosen| covered(chosen) == all)
+        .fold(band, |best, chosen| {
+            if chosen.len() < best.len() {
+                chosen
+            } else {
+                best
+            }
+        })
 }
 
 /// Pan-tilt optimisation of a chosen camera: move the optical axis towards the direction that

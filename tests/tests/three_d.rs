@@ -227,7 +227,7 @@ fn a_failed_drones_viewpoints_are_flown_by_the_survivors() {
         "--fail-drone=d2@20".as_ref(),
     ]));
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("viewpoints visited: 12 of 12"), "{err}");
+    assert!(err.contains("viewpoints visited: 11 of 11"), "{err}");
     assert!(
         err.contains("failure: d2 fails") && err.contains("reroute: d"),
         "{err}"
@@ -261,5 +261,5 @@ fn the_fleet_vehicle_is_validated_and_used() {
     std::fs::write(&heavy, s.to_string()).unwrap();
     let (code, _, err) = parts(&argus(["simulate".as_ref(), heavy.as_os_str()]));
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("viewpoints visited: 12 of 12"), "{err}");
+    assert!(err.contains("viewpoints visited: 11 of 11"), "{err}");
 }
