@@ -532,3 +532,31 @@ pub fn explain_uncoverable(
         tally(keys)
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_band_needs_no_more_cameras_than_one_altitude_s_share() {
+        // At 1 m a set of four tempts greedy, which then needs two more; at 2 m two sets do.
+        let elements: [&[u32]; 5] = [&[1, 2, 3, 4], &[0], &[5], &[0, 1, 2], &[3, 4, 5]];
+        let found = vec![vec![1.0], vec![1.0], vec![1.0], vec![2.0], vec![2.0]];
+        let sets: Vec<CandidateSet<'_>> = elements
+            .iter()
+            .map(|e| CandidateSet {
+                elements: e,
+                cost: 0.0,
+            })
+            .collect();
+        assert_eq!(
+            greedy(6, &sets),
+            vec![0, 1, 2],
+            "plain greedy over the band"
+        );
+        assert_eq!(select(6, &found, &sets), vec![3, 4]);
+        // A share that does not cover what the band covers does not count.
+        let found = vec![vec![1.0], vec![1.0], vec![1.0], vec![2.0], vec![1.0]];
+        assert_eq!(select(6, &found, &sets), vec![0, 1, 2]);
+    }
+}
