@@ -222,8 +222,8 @@ pub struct Coverage<'s> {
     scenario: &'s Scenario,
     tol: Tolerance,
     occluders: Vec<(Segment, Occluder)>,
-    /// Bounding boxes of `occluders` as `[min x, min y, max x, max y]`, kept apart so the
-    /// occlusion loop's filter reads 32 bytes per occluder and computes nothing.
+    /// Bounding boxes of `occluders` as `[min x, min y, max x, max y]`, computed once; each
+    /// [`View`] copies those of its occluders so the occlusion filter scans them in a row.
     boxes: Vec<[f64; 4]>,
     grid: SegmentGrid,
     closed: Vec<usize>,

@@ -308,9 +308,10 @@ pub fn select(
         }
     };
 
+    // Every cover set is among the distinct ones.
     let mut coverable = vec![false; scenario.targets.len()];
-    for c in &configurations {
-        for &t in &c.covers {
+    for set in &sets {
+        for &t in set.elements {
             coverable[t as usize] = true;
         }
     }

@@ -257,11 +257,16 @@ fn record(
     rec.plan(scenario, plan, &verification, depot)?;
     extra(&rec)?;
     rec.finish()?;
-    Ok(format!(
+    Ok(recorded(sink, t0))
+}
+
+/// The summary line of a recording begun at `t0`.
+fn recorded(sink: &Sink, t0: Instant) -> String {
+    format!(
         "recording: {} in {:.1} ms\n",
         describe(sink),
         t0.elapsed().as_secs_f64() * 1e3
-    ))
+    )
 }
 
 /// The fleet's depot (the origin without a fleet section, as `argus plan --drones` assumes).
@@ -550,11 +555,7 @@ fn watch(
         rec.depot(fleet.depot)?;
         rec.watch(scenario, &report, &out.stderr)?;
         rec.finish()?;
-        out.stderr.push_str(&format!(
-            "recording: {} in {:.1} ms\n",
-            describe(&recording.0),
-            t0.elapsed().as_secs_f64() * 1e3
-        ));
+        out.stderr.push_str(&recorded(&recording.0, t0));
     }
     finish_sim(args, scenario, &report, None, &mut out)?;
     out.code = if report.completed && report.collisions.is_empty() {
