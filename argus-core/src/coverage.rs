@@ -47,7 +47,9 @@ use glam::DVec2;
 use std::f64::consts::TAU;
 use std::fmt;
 
+mod sectors;
 mod view;
+pub use sectors::{pseudo_angle, segment_mask, triangle_mask, SECTORS};
 pub use view::View;
 
 /// Where a camera is and where it looks.
@@ -380,6 +382,12 @@ impl<'s> Coverage<'s> {
         view.boxes.clear();
         view.boxes
             .extend(view.near.iter().map(|&i| self.boxes[i as usize]));
+        view.masks.clear();
+        view.masks.extend(
+            view.near
+                .iter()
+                .map(|&i| sectors::segment_mask(p, &self.occluders[i as usize].0)),
+        );
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index
@@ -436,11 +444,17 @@ impl<'s> Coverage<'s> {
             }
         }
 
-        let (va, vb) = (fa - p, fb - p);
-        let width = angle_between(va, vb);
-        if width > cam.aov + self.tol.angle {
-            return Err(Failure::TooWide { span: width });
-        }
+        // The width needs an arctangent: when only the verdict matters (the sweep), it is
+        // measured after the occlusion test, which rejects more often.
+        let width = || {
+            let width = angle_between(fa - p, fb - p);
+            if width > cam.aov + self.tol.angle {
+                Err(Failure::TooWide { span: width })
+            } else {
+                Ok(width)
+            }
+        };
+        let explained_width = if explain { Some(width()?) } else { None };
 
         // Order the triangle counter-clockwise: (p, qa, qb).
         let (qa, qb) = match orient(p, fa, fb) {
@@ -454,10 +468,15 @@ impl<'s> Coverage<'s> {
                 })
             }
         };
-        // Bounding boxes are compared exactly (min/max of input coordinates), so the
-        // filter never drops an occluder that touches the closed triangle.
+        // Two filters that never drop an occluder touching the closed triangle: the sectors
+        // of the directions it is seen in, and bounding boxes, compared exactly (min/max of input
+        // coordinates).
+        let mask = sectors::triangle_mask(p, qa, qb);
         let (lo, hi) = (p.min(qa).min(qb), p.max(qa).max(qb));
-        for (&i, b) in view.near.iter().zip(&view.boxes) {
+        for ((&i, b), &m) in view.near.iter().zip(&view.boxes).zip(&view.masks) {
+            if m & mask == 0 {
+                continue;
+            }
             // One branch per occluder, not four: which of them fail is unpredictable.
             let apart = (b[0] > hi.x) | (b[1] > hi.y) | (b[2] < lo.x) | (b[3] < lo.y);
             if apart {
@@ -471,6 +490,10 @@ impl<'s> Coverage<'s> {
                 return Err(Failure::Occluded { by: owner });
             }
         }
+        let width = match explained_width {
+            Some(w) => w,
+            None => width()?,
+        };
         Ok(Span {
             start: polar(qa - p),
             width,
@@ -507,24 +530,31 @@ fn blocks(p: DVec2, qa: DVec2, qb: DVec2, base: (DVec2, DVec2), s: &Segment) -> 
 /// Whether segment `s` has a point in the closed triangle `(p, qa, qb)` (counter-clockwise)
 /// outside the base `qa qb`; [`blocks`] sets aside segments along the base's own line.
 fn meets_region(p: DVec2, qa: DVec2, qb: DVec2, s: &Segment) -> bool {
-    // Sides of both end points against the three edges p→qa, qa→qb, qb→p.
-    let side_a = [orient(p, qa, s.a), orient(qa, qb, s.a), orient(qb, p, s.a)];
-    let side_b = [orient(p, qa, s.b), orient(qa, qb, s.b), orient(qb, p, s.b)];
-    // Both strictly outside one edge: the segment misses the closed triangle.
-    if (0..3).any(|k| side_a[k] == Side::Right && side_b[k] == Side::Right) {
+    // Sides of both end points against the three edges p→qa, qa→qb, qb→p; most segments that
+    // reach this test lie wholly outside one side edge of a thin triangle, so those are asked
+    // first and the base edge only when they do not decide.
+    let side0 = (orient(p, qa, s.a), orient(p, qa, s.b));
+    if side0 == (Side::Right, Side::Right) {
+        return false;
+    }
+    let side2 = (orient(qb, p, s.a), orient(qb, p, s.b));
+    if side2 == (Side::Right, Side::Right) {
+        return false;
+    }
+    let side1 = (orient(qa, qb, s.a), orient(qa, qb, s.b));
+    if side1 == (Side::Right, Side::Right) {
         return false;
     }
     // The region: the closed triangle without its base (the middle edge strictly).
     let in_region =
-        |o: &[Side; 3]| o[0] != Side::Right && o[1] == Side::Left && o[2] != Side::Right;
-    if in_region(&side_a) || in_region(&side_b) {
+        |o0: Side, o1: Side, o2: Side| o0 != Side::Right && o1 == Side::Left && o2 != Side::Right;
+    if in_region(side0.0, side1.0, side2.0) || in_region(side0.1, side1.1, side2.1) {
         return true;
     }
     // With both end points outside, the segment can enter the region only across a side edge
     // (p–qa or p–qb) at a point other than the base corner: a line meets the base line once.
     // The sides of s's end points against p→qb are those against qb→p, reversed.
-    meets_side(s, p, qa, (side_a[0], side_b[0]))
-        || meets_side(s, p, qb, (side_a[2].reversed(), side_b[2].reversed()))
+    meets_side(s, p, qa, side0) || meets_side(s, p, qb, (side2.0.reversed(), side2.1.reversed()))
 }
 
 /// Whether `s` meets the closed segment `p v` at a point other than `v`; `sides` are the

@@ -8,9 +8,10 @@ use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{sweep_reusing, Configuration, HeadingRule, SweepScratch};
 use rayon::prelude::*;
-use rustc_hash::FxHashMap;
-use std::collections::BTreeMap;
+use rustc_hash::FxHasher;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
 use std::str::FromStr;
 use std::time::Instant;
 
@@ -276,22 +277,9 @@ pub fn select(
         .iter()
         .map(|cs| cs.iter().map(|c| c.covers.len() as u32).max().unwrap_or(0))
         .collect();
-    let configurations: Vec<Configuration> = per_candidate.into_iter().flatten().collect();
-
-    // Identical cover sets: keep the one with the least deviation (earliest on ties).
-    // Fx hashing: the keys are short index lists; order does not matter (sorted below).
-    let mut best: FxHashMap<&[u32], usize> = FxHashMap::default();
-    for (i, c) in configurations.iter().enumerate() {
-        best.entry(&c.covers)
-            .and_modify(|j| {
-                if c.deviation < configurations[*j].deviation {
-                    *j = i;
-                }
-            })
-            .or_insert(i);
-    }
-    let mut distinct: Vec<usize> = best.into_values().collect();
-    distinct.sort_unstable();
+    // Sweep order, without moving the configurations out of their candidates' vectors.
+    let configurations: Vec<&Configuration> = per_candidate.iter().flatten().collect();
+    let distinct = distinct_cover_sets(&configurations);
     let sets: Vec<CandidateSet<'_>> = distinct
         .iter()
         .map(|&i| CandidateSet {
@@ -319,7 +307,7 @@ pub fn select(
         .iter()
         .enumerate()
         .map(|(k, &s)| {
-            let c = &configurations[distinct[s]];
+            let c = configurations[distinct[s]];
             PlannedCamera {
                 id: format!("c{}", k + 1),
                 position: c.position.to_array().into(),
@@ -380,11 +368,14 @@ pub fn select(
     for &i in &distinct {
         keep[i] = true;
     }
-    let set_system = configurations
-        .into_iter()
-        .zip(keep)
-        .filter_map(|(c, k)| k.then_some(c))
-        .collect();
+    let mut set_system = Vec::with_capacity(distinct.len());
+    set_system.extend(
+        per_candidate
+            .into_iter()
+            .flatten()
+            .zip(keep)
+            .filter_map(|(c, k)| k.then_some(c)),
+    );
     let trace = Trace {
         candidates,
         candidate_cover,
@@ -392,6 +383,73 @@ pub fn select(
         set_system,
     };
     Ok((plan, trace))
+}
+
+/// Indices of the configurations kept for selection, ascending: of those with identical cover
+/// sets, the one with the least deviation (the earliest on ties).
+///
+/// The cover sets' hashes are computed in parallel; the serial pass only probes the table.
+fn distinct_cover_sets(configurations: &[&Configuration]) -> Vec<usize> {
+    let hashes: Vec<u64> = configurations
+        .par_iter()
+        .map(|c| {
+            let mut h = FxHasher::default();
+            c.covers.hash(&mut h);
+            h.finish()
+        })
+        .collect();
+    let mut best: HashMap<CoverKey<'_>, usize, BuildHasherDefault<Prehashed>> =
+        HashMap::with_capacity_and_hasher(configurations.len() / 2, Default::default());
+    for (i, (c, &hash)) in configurations.iter().zip(&hashes).enumerate() {
+        let key = CoverKey {
+            hash,
+            covers: &c.covers,
+        };
+        best.entry(key)
+            .and_modify(|j| {
+                if c.deviation < configurations[*j].deviation {
+                    *j = i;
+                }
+            })
+            .or_insert(i);
+    }
+    let mut distinct: Vec<usize> = best.into_values().collect();
+    distinct.sort_unstable();
+    distinct
+}
+
+/// A cover set with its hash, computed beforehand.
+#[derive(PartialEq, Eq)]
+struct CoverKey<'a> {
+    hash: u64,
+    covers: &'a [u32],
+}
+
+impl Hash for CoverKey<'_> {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        state.write_u64(self.hash);
+    }
+}
+
+/// The hasher of [`CoverKey`]s: passes their precomputed hash through.
+#[derive(Default)]
+struct Prehashed(u64);
+
+impl Hasher for Prehashed {
+    fn write(&mut self, bytes: &[u8]) {
+        // Only `write_u64` is used by `CoverKey`; anything else is folded in, never lost.
+        for &b in bytes {
+            self.0 = self.0.rotate_left(8) ^ u64::from(b);
+        }
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.0 = n;
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see

@@ -154,7 +154,8 @@ pub fn sweep_reusing(
     }
     let aov = coverage.scenario().camera.aov;
     let tol = coverage.tolerance().angle;
-    let mut out = Vec::new();
+    // At most one configuration per arc end.
+    let mut out = Vec::with_capacity(visible.len());
     if aov >= TAU - tol {
         let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));
         push_configuration(coverage, p, heading, visible, &mut out);

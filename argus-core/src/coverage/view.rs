@@ -15,6 +15,9 @@ pub struct View {
     /// the occlusion filter of every target checked from this position scans one contiguous
     /// array.
     pub(super) boxes: Vec<[f64; 4]>,
+    /// Their directions seen from `position`, as sector bits ([`super::sectors`]), in the same
+    /// order.
+    pub(super) masks: Vec<u64>,
 }
 
 impl View {
