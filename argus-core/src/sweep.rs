@@ -169,14 +169,16 @@ pub fn sweep_reusing(
         (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
     }));
     cliques.visit(arcs, |active, centre, half| {
+        // The active arcs' targets, compacted without a branch per arc (which are active is
+        // unpredictable): every one is written, the active ones are kept.
         members.clear();
-        members.extend(
-            visible
-                .iter()
-                .zip(active)
-                .filter(|(_, &a)| a)
-                .map(|(v, _)| *v),
-        );
+        members.resize(visible.len(), visible[0]);
+        let mut kept = 0;
+        for (v, &a) in visible.iter().zip(active) {
+            members[kept] = *v;
+            kept += usize::from(a);
+        }
+        members.truncate(kept);
         let offset = optimal_offset(members, centre, half, rule, offsets);
         let before = out.len();
         push_configuration(coverage, p, centre + offset, members, &mut out);
@@ -256,17 +258,21 @@ impl CliqueScratch {
             if started {
                 // Common arc of the clique around `angle`: as far back as the latest start, as
                 // far forward as the earliest end.
+                // Over every arc, the inactive ones contributing +∞ (selected as bits, without
+                // a branch on which are active).
                 let mut back = f64::INFINITY;
                 let mut fwd = f64::INFINITY;
-                for (&(lo, len), _) in arcs.iter().zip(active.iter()).filter(|(_, &a)| a) {
+                let infinity = f64::INFINITY.to_bits();
+                for (&(lo, len), &a) in arcs.iter().zip(active.iter()) {
                     let b = if lo <= angle {
                         angle - lo
                     } else {
                         angle + TAU - lo
                     };
                     let b = b.min(len);
-                    back = back.min(b);
-                    fwd = fwd.min(len - b);
+                    let pick = |x: f64| f64::from_bits(if a { x.to_bits() } else { infinity });
+                    back = back.min(pick(b));
+                    fwd = fwd.min(pick(len - b));
                 }
                 visit(active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
                 started = false;

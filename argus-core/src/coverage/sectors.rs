@@ -36,13 +36,11 @@ pub const MARGIN: f64 = 1e-9;
 /// ```
 pub fn pseudo_angle(v: DVec2) -> f64 {
     let r = v.y / (v.x.abs() + v.y.abs());
-    if v.x < 0.0 {
-        2.0 - r
-    } else if v.y < 0.0 {
-        4.0 + r
-    } else {
-        r
-    }
+    // x < 0: 2 − r; else y < 0: 4 + r; else r. Chosen by table and sign bit, not by branches:
+    // the signs of directions around a camera are unpredictable.
+    let (west, south) = (v.x < 0.0, v.y < 0.0);
+    let base = [0.0, 4.0, 2.0, 2.0][usize::from(west) << 1 | usize::from(south)];
+    base + f64::from_bits(r.to_bits() ^ u64::from(west) << 63)
 }
 
 /// The sector of a pseudo-angle, any number in `[-4, 8)`: sector `k` holds the pseudo-angles
@@ -85,13 +83,16 @@ pub fn triangle_mask(p: DVec2, qa: DVec2, qb: DVec2) -> u64 {
 pub fn segment_mask(p: DVec2, s: &Segment) -> u64 {
     let (pa, pb) = (pseudo_angle(s.a - p), pseudo_angle(s.b - p));
     let d = pb - pa;
-    let d = if d < 0.0 { d + 4.0 } else { d };
-    if d < 2.0 - 2.0 * MARGIN {
-        arc_mask(pa, pb)
-    } else if d > 2.0 + 2.0 * MARGIN {
-        arc_mask(pb, pa)
+    let d = d + 4.0 * f64::from(u8::from(d < 0.0));
+    // Selections rather than branches, as for the pseudo-angles.
+    let forward = d < 2.0;
+    let (from, to) = if forward { (pa, pb) } else { (pb, pa) };
+    let mask = arc_mask(from, to);
+    // Near 2: through p or too near it to tell; NaN: an end point at p itself.
+    let clear = (d - 2.0).abs() > 2.0 * MARGIN;
+    if clear {
+        mask
     } else {
-        // Also an end point at p itself, whose pseudo-angle is NaN.
         u64::MAX
     }
 }
