@@ -88,9 +88,8 @@ impl SegmentGrid {
             {
                 let (lo, hi) = self.boxes[i as usize];
                 let d = (lo - p).max(p - hi).max(DVec2::ZERO);
-                if d.length_squared() <= r * r {
-                    found[i as usize / 64] |= 1 << (i % 64);
-                }
+                // Set without a branch: which boxes are in range is unpredictable.
+                found[i as usize / 64] |= u64::from(d.length_squared() <= r * r) << (i % 64);
             }
         }
         for (w, &bits) in found.iter().enumerate() {
