@@ -398,7 +398,8 @@ fn distinct_cover_sets(configurations: &[&Configuration]) -> Vec<usize> {
             h.finish()
         })
         .collect();
-    let mut best: HashMap<CoverKey<'_>, usize, BuildHasherDefault<Prehashed>> =
+    // Per cover set, the least deviation found and where (kept here: no pointer to chase).
+    let mut best: HashMap<CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
         HashMap::with_capacity_and_hasher(configurations.len() / 2, Default::default());
     for (i, (c, &hash)) in configurations.iter().zip(&hashes).enumerate() {
         let key = CoverKey {
@@ -406,16 +407,19 @@ fn distinct_cover_sets(configurations: &[&Configuration]) -> Vec<usize> {
             covers: &c.covers,
         };
         best.entry(key)
-            .and_modify(|j| {
-                if c.deviation < configurations[*j].deviation {
-                    *j = i;
+            .and_modify(|kept| {
+                if c.deviation < kept.0 {
+                    *kept = (c.deviation, i);
                 }
             })
-            .or_insert(i);
+            .or_insert((c.deviation, i));
     }
-    let mut distinct: Vec<usize> = best.into_values().collect();
-    distinct.sort_unstable();
-    distinct
+    // Ascending without a sort: mark, then read the marks in order.
+    let mut kept = vec![false; configurations.len()];
+    for &(_, i) in best.values() {
+        kept[i] = true;
+    }
+    (0..configurations.len()).filter(|&i| kept[i]).collect()
 }
 
 /// A cover set with its hash, computed beforehand.

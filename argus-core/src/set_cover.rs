@@ -3,17 +3,18 @@
 //!
 //! Each round takes the set that covers the most still-uncovered elements; among equal gains
 //! the one with the least cost (the configurations' total deviation f1), then the lowest index,
-//! so the result is deterministic. Gains only shrink as elements get covered, so a lazy
-//! priority queue re-evaluates just the sets that reach the top: the selection is identical to
-//! the plain greedy's. Greedy over a comprehensive set system is within `H(n) ≤ 1 + ln n` of
-//! the optimum (Chvátal 1979). A final reverse-delete pass drops any chosen set that the later
+//! so the result is deterministic. Gains are kept exact: an inverted index (element → the sets
+//! holding it) lowers the gain of every set holding an element as it gets covered, and each
+//! round scans the gains (a few tens of rounds over contiguous integers), so the selection is
+//! the plain greedy's. Greedy over a comprehensive set system is within `H(n) ≤ 1 + ln n` of the
+//! optimum (Chvátal 1979). A final reverse-delete pass drops any chosen set that the later
 //! choices made redundant (which only lowers the count, so the bound still holds).
 
 mod exact;
 
 pub use exact::{exact, ExactCover, ExactError, SOLVER};
 
-use std::collections::BinaryHeap;
+use crate::order;
 
 /// A set to choose from: the elements it covers and its tie-breaking cost.
 #[derive(Debug, Clone, Copy)]
@@ -22,34 +23,6 @@ pub struct CandidateSet<'a> {
     pub elements: &'a [u32],
     /// Smaller wins among equal gains.
     pub cost: f64,
-}
-
-/// A heap entry packed into one integer that orders as the selection does: more gain first,
-/// then less cost (in the order of [`f64::total_cmp`]), then the lower index. One integer
-/// comparison per heap step, 16 bytes per entry.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-struct Entry(u128);
-
-impl Entry {
-    /// Gains and indices are below 2³² (an index is a position in a slice of sets, each at
-    /// least 16 bytes; a gain is at most the universe).
-    fn new(gain: usize, cost: f64, index: usize) -> Self {
-        let cost = crate::order::key(cost);
-        Entry((gain as u128) << 96 | u128::from(!cost) << 32 | u128::from(!(index as u32)))
-    }
-
-    #[cfg(test)]
-    fn gain(self) -> usize {
-        (self.0 >> 96) as usize
-    }
-
-    fn index(self) -> usize {
-        !(self.0 as u32) as usize
-    }
-
-    fn with_gain(self, gain: usize) -> Self {
-        Entry((gain as u128) << 96 | (self.0 & ((1u128 << 96) - 1)))
-    }
 }
 
 /// Indices of the chosen sets, in the order chosen. Elements no set covers stay uncovered.
@@ -65,45 +38,54 @@ impl Entry {
 /// assert_eq!(greedy(5, &sets), vec![1, 3]);
 /// ```
 pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
-    let mut covered = vec![false; universe];
-    let mut heap: BinaryHeap<Entry> = sets
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| !s.elements.is_empty())
-        .map(|(index, s)| Entry::new(s.elements.len(), s.cost, index))
-        .collect();
-    // Elements some set covers: once they are all covered the remaining sets gain nothing, and
-    // the heap is not drained to find that out.
-    let mut coverable = vec![false; universe];
+    // Element → the sets holding it, in compressed rows.
+    let mut start = vec![0u32; universe + 1];
     for s in sets {
         for &e in s.elements {
-            coverable[e as usize] = true;
+            start[e as usize + 1] += 1;
         }
     }
-    let mut uncovered = coverable.iter().filter(|&&c| c).count();
+    for e in 0..universe {
+        start[e + 1] += start[e];
+    }
+    let mut holders = vec![0u32; start[universe] as usize];
+    let mut next = start.clone();
+    for (i, s) in sets.iter().enumerate() {
+        for &e in s.elements {
+            holders[next[e as usize] as usize] = i as u32;
+            next[e as usize] += 1;
+        }
+    }
+    let mut gain: Vec<u32> = sets.iter().map(|s| s.elements.len() as u32).collect();
+    // Costs in the order of `f64::total_cmp`, as integers.
+    let cost: Vec<u64> = sets.iter().map(|s| order::key(s.cost)).collect();
+    let mut covered = vec![false; universe];
+    // Elements some set covers: once they are all covered the rest gain nothing.
+    let mut uncovered = (0..universe).filter(|&e| start[e + 1] > start[e]).count();
     let mut chosen = Vec::new();
     while uncovered > 0 {
-        let Some(top) = heap.pop() else { break };
-        let gain = sets[top.index()]
-            .elements
+        let Some(&most) = gain.iter().max() else {
+            break;
+        };
+        // The least cost among the sets of the largest gain, the first of them on ties.
+        let best = gain
             .iter()
-            .filter(|&&e| !covered[e as usize])
-            .count();
-        if gain == 0 {
-            continue;
-        }
-        let fresh = top.with_gain(gain);
-        if heap.peek().is_some_and(|&next| next > fresh) {
-            heap.push(fresh);
-            continue;
-        }
-        let index = fresh.index();
-        for &e in sets[index].elements {
+            .zip(&cost)
+            .enumerate()
+            .filter(|(_, (&g, _))| g == most)
+            .min_by_key(|&(i, (_, &c))| (c, i))
+            .map(|(i, _)| i)
+            .expect("the largest gain is some set's");
+        for &e in sets[best].elements {
             if !std::mem::replace(&mut covered[e as usize], true) {
                 uncovered -= 1;
+                let (lo, hi) = (start[e as usize] as usize, start[e as usize + 1] as usize);
+                for &h in &holders[lo..hi] {
+                    gain[h as usize] -= 1;
+                }
             }
         }
-        chosen.push(index);
+        chosen.push(best);
     }
     drop_redundant(universe, sets, chosen)
 }
@@ -140,7 +122,8 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
-    /// Plain greedy, recomputing every gain each round.
+    /// Plain greedy, recomputing every gain each round: the most new elements, then the least
+    /// cost (`total_cmp`), then the lowest index.
     fn plain(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         let mut covered = vec![false; universe];
         let mut chosen = Vec::new();
@@ -150,21 +133,25 @@ mod tests {
                 .enumerate()
                 .map(|(i, s)| {
                     let g = s.elements.iter().filter(|&&e| !covered[e as usize]).count();
-                    Entry::new(g, s.cost, i)
+                    (g, s.cost, i)
                 })
-                .filter(|e| e.gain() > 0)
-                .max();
-            let Some(best) = best else { break };
-            for &e in sets[best.index()].elements {
+                .filter(|&(g, _, _)| g > 0)
+                .max_by(|x, y| {
+                    x.0.cmp(&y.0)
+                        .then_with(|| y.1.total_cmp(&x.1))
+                        .then_with(|| y.2.cmp(&x.2))
+                });
+            let Some((_, _, best)) = best else { break };
+            for &e in sets[best].elements {
                 covered[e as usize] = true;
             }
-            chosen.push(best.index());
+            chosen.push(best);
         }
         chosen
     }
 
     #[test]
-    fn lazy_greedy_equals_plain_greedy() {
+    fn greedy_equals_plain_greedy() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for _ in 0..300 {
             let universe = rng.random_range(1..40);
@@ -175,8 +162,8 @@ mod tests {
                         .collect();
                     v.sort_unstable();
                     v.dedup();
-                    // Few distinct costs, so ties are common.
-                    (v, rng.random_range(0..3) as f64)
+                    // Few distinct costs, so ties are common (−0 before +0, as total_cmp).
+                    (v, [-0.0, 0.0, 1.0][rng.random_range(0..3)])
                 })
                 .collect();
             let sets: Vec<_> = owned
@@ -188,39 +175,6 @@ mod tests {
                 .collect();
             let plain = drop_redundant(universe, &sets, plain(universe, &sets));
             assert_eq!(greedy(universe, &sets), plain);
-        }
-    }
-
-    #[test]
-    fn packed_entries_order_by_gain_then_least_cost_then_lowest_index() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let costs = [
-            f64::NEG_INFINITY,
-            -2.5,
-            -0.0,
-            0.0,
-            1e-300,
-            0.7,
-            3.0,
-            f64::INFINITY,
-        ];
-        let pick = |rng: &mut rand_chacha::ChaCha8Rng| {
-            (
-                rng.random_range(0..4usize),
-                costs[rng.random_range(0..costs.len())],
-                rng.random_range(0..5usize),
-            )
-        };
-        for _ in 0..2000 {
-            let (x, y) = (pick(&mut rng), pick(&mut rng));
-            let expected =
-                x.0.cmp(&y.0)
-                    .then_with(|| y.1.total_cmp(&x.1))
-                    .then_with(|| y.2.cmp(&x.2));
-            let (ex, ey) = (Entry::new(x.0, x.1, x.2), Entry::new(y.0, y.1, y.2));
-            assert_eq!(ex.cmp(&ey), expected, "{x:?} vs {y:?}");
-            assert_eq!((ex.gain(), ex.index()), (x.0, x.2));
-            assert_eq!(ex.with_gain(y.0), Entry::new(y.0, x.1, x.2));
         }
     }
 
