@@ -6,7 +6,7 @@ use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
-use crate::sweep::{sweep_reusing, Configuration, HeadingRule, SweepScratch};
+use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
 use rayon::prelude::*;
 use rustc_hash::FxHasher;
 use std::collections::{BTreeMap, HashMap};
@@ -267,24 +267,30 @@ pub fn select(
     selector: Selector,
 ) -> Result<(Plan, Trace), PlanError> {
     let coverage = Coverage::new(scenario);
-    let per_candidate: Vec<Vec<Configuration>> = candidates
+    // Each rayon job sweeps a run of candidates into one buffer; the runs come back in
+    // candidate order, whatever the thread count.
+    let runs: Vec<(Found, Vec<u32>)> = candidates
         .par_iter()
-        .map_init(SweepScratch::default, |scratch, c| {
-            sweep_reusing(&coverage, c.position, heading, scratch)
-        })
+        .fold(
+            || (Found::default(), Vec::new(), SweepScratch::default()),
+            |(mut found, mut most, mut scratch), c| {
+                let before = found.len();
+                found.sweep(&coverage, c.position, heading, &mut scratch);
+                let best = (before..found.len()).map(|k| found.covers(k).len());
+                most.push(best.max().unwrap_or(0) as u32);
+                (found, most, scratch)
+            },
+        )
+        .map(|(found, most, _)| (found, most))
         .collect();
-    let candidate_cover = per_candidate
-        .iter()
-        .map(|cs| cs.iter().map(|c| c.covers.len() as u32).max().unwrap_or(0))
-        .collect();
-    // Sweep order, without moving the configurations out of their candidates' vectors.
-    let configurations: Vec<&Configuration> = per_candidate.iter().flatten().collect();
+    let candidate_cover = runs.iter().flat_map(|(_, most)| most).copied().collect();
+    let configurations = Swept::new(runs.into_iter().map(|(found, _)| found));
     let distinct = distinct_cover_sets(&configurations);
     let sets: Vec<CandidateSet<'_>> = distinct
         .iter()
         .map(|&i| CandidateSet {
-            elements: &configurations[i].covers,
-            cost: configurations[i].deviation,
+            elements: configurations.covers(i),
+            cost: configurations.deviation(i),
         })
         .collect();
     let (chosen, lower_bound, optimal) = match selector {
@@ -307,14 +313,14 @@ pub fn select(
         .iter()
         .enumerate()
         .map(|(k, &s)| {
-            let c = configurations[distinct[s]];
+            let (run, c) = configurations.locate(distinct[s]);
             PlannedCamera {
                 id: format!("c{}", k + 1),
-                position: c.position.to_array().into(),
-                heading_deg: c.heading_deg,
+                position: run.position(c).to_array().into(),
+                heading_deg: run.heading_deg(c),
                 tilt_deg: None,
-                covers: c
-                    .covers
+                covers: run
+                    .covers(c)
                     .iter()
                     .map(|&t| scenario.targets[t as usize].id.clone())
                     .collect(),
@@ -334,8 +340,8 @@ pub fn select(
         .iter()
         .enumerate()
         .map(|(camera, &s)| {
-            let newly: Vec<usize> = configurations[distinct[s]]
-                .covers
+            let newly: Vec<usize> = configurations
+                .covers(distinct[s])
                 .iter()
                 .map(|&t| t as usize)
                 .filter(|&t| !std::mem::replace(&mut covered[t], true))
@@ -363,19 +369,11 @@ pub fn select(
         },
         routes: Vec::new(),
     };
-    // `distinct` is ascending: keep those configurations, in sweep order, without copying.
-    let mut keep = vec![false; configurations.len()];
-    for &i in &distinct {
-        keep[i] = true;
-    }
-    let mut set_system = Vec::with_capacity(distinct.len());
-    set_system.extend(
-        per_candidate
-            .into_iter()
-            .flatten()
-            .zip(keep)
-            .filter_map(|(c, k)| k.then_some(c)),
-    );
+    // `distinct` is ascending: those configurations in sweep order, made in parallel.
+    let set_system = distinct
+        .par_iter()
+        .map(|&i| configurations.configuration(i))
+        .collect();
     let trace = Trace {
         candidates,
         candidate_cover,
@@ -389,37 +387,89 @@ pub fn select(
 /// sets, the one with the least deviation (the earliest on ties).
 ///
 /// The cover sets' hashes are computed in parallel; the serial pass only probes the table.
-fn distinct_cover_sets(configurations: &[&Configuration]) -> Vec<usize> {
+fn distinct_cover_sets(configurations: &Swept) -> Vec<usize> {
+    let n = configurations.len();
     let hashes: Vec<u64> = configurations
+        .runs
         .par_iter()
-        .map(|c| {
-            let mut h = FxHasher::default();
-            c.covers.hash(&mut h);
-            h.finish()
+        .flat_map_iter(|run| {
+            (0..run.len()).map(|k| {
+                let mut h = FxHasher::default();
+                run.covers(k).hash(&mut h);
+                h.finish()
+            })
         })
         .collect();
-    // Per cover set, the least deviation found and where (kept here: no pointer to chase).
+    // Per cover set, the least deviation found and where.
     let mut best: HashMap<CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
-        HashMap::with_capacity_and_hasher(configurations.len() / 2, Default::default());
-    for (i, (c, &hash)) in configurations.iter().zip(&hashes).enumerate() {
-        let key = CoverKey {
-            hash,
-            covers: &c.covers,
-        };
+        HashMap::with_capacity_and_hasher(n / 2, Default::default());
+    let each = configurations
+        .runs
+        .iter()
+        .flat_map(|run| (0..run.len()).map(move |k| (run.covers(k), run.deviation(k))));
+    for (k, ((covers, deviation), &hash)) in each.zip(&hashes).enumerate() {
+        let key = CoverKey { hash, covers };
         best.entry(key)
             .and_modify(|kept| {
-                if c.deviation < kept.0 {
-                    *kept = (c.deviation, i);
+                if deviation < kept.0 {
+                    *kept = (deviation, k);
                 }
             })
-            .or_insert((c.deviation, i));
+            .or_insert((deviation, k));
     }
     // Ascending without a sort: mark, then read the marks in order.
-    let mut kept = vec![false; configurations.len()];
-    for &(_, i) in best.values() {
-        kept[i] = true;
+    let mut kept = vec![false; n];
+    for &(_, k) in best.values() {
+        kept[k] = true;
     }
-    (0..configurations.len()).filter(|&i| kept[i]).collect()
+    (0..n).filter(|&k| kept[k]).collect()
+}
+
+/// The configurations of every candidate, in candidate order: the runs the sweep's rayon jobs
+/// filled, one after the other, addressed by a single index.
+struct Swept {
+    runs: Vec<Found>,
+    /// Index of each run's first configuration.
+    starts: Vec<usize>,
+    len: usize,
+}
+
+impl Swept {
+    fn new(runs: impl Iterator<Item = Found>) -> Self {
+        let runs: Vec<Found> = runs.filter(|r| !r.is_empty()).collect();
+        let mut starts = Vec::with_capacity(runs.len());
+        let mut len = 0;
+        for r in &runs {
+            starts.push(len);
+            len += r.len();
+        }
+        Swept { runs, starts, len }
+    }
+
+    fn len(&self) -> usize {
+        self.len
+    }
+
+    /// The run holding configuration `i`, and its place there.
+    fn locate(&self, i: usize) -> (&Found, usize) {
+        let r = self.starts.partition_point(|&s| s <= i) - 1;
+        (&self.runs[r], i - self.starts[r])
+    }
+
+    fn covers(&self, i: usize) -> &[u32] {
+        let (run, k) = self.locate(i);
+        run.covers(k)
+    }
+
+    fn deviation(&self, i: usize) -> f64 {
+        let (run, k) = self.locate(i);
+        run.deviation(k)
+    }
+
+    fn configuration(&self, i: usize) -> Configuration {
+        let (run, k) = self.locate(i);
+        run.configuration(k)
+    }
 }
 
 /// A cover set with its hash, computed beforehand.

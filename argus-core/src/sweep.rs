@@ -16,6 +16,10 @@ use crate::geometry::{normalize_pos, normalize_signed, polar};
 use glam::DVec2;
 use std::f64::consts::TAU;
 
+mod found;
+pub use found::Found;
+use found::Head;
+
 /// One camera configuration: a location, a heading, and the targets it fully covers.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Configuration {
@@ -128,68 +132,146 @@ pub fn sweep_reusing(
     rule: HeadingRule,
     scratch: &mut SweepScratch,
 ) -> Vec<Configuration> {
-    if coverage.inside_obstacle(p).is_some() {
-        return Vec::new();
-    }
-    let SweepScratch {
-        view,
-        visible,
-        arcs,
-        members,
-        offsets,
-        cliques,
-    } = scratch;
-    coverage.move_view(view, p);
-    let targets = &coverage.scenario().targets;
-    visible.clear();
-    visible.extend(view.targets(targets.len()).filter_map(|t| {
-        coverage.visible(view, t).map(|span| Visible {
-            target: t,
-            span,
-            bearing: polar(targets[t].midpoint() - p),
-        })
-    }));
-    if visible.is_empty() {
-        return Vec::new();
-    }
-    let aov = coverage.scenario().camera.aov;
-    let tol = coverage.tolerance().angle;
-    // At most one configuration per arc end.
-    let mut out = Vec::with_capacity(visible.len());
-    if aov >= TAU - tol {
-        let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));
-        push_configuration(coverage, p, heading, visible, &mut out);
-        return out;
+    let mut found = Found::default();
+    found.sweep(coverage, p, rule, scratch);
+    (0..found.len()).map(|k| found.configuration(k)).collect()
+}
+
+impl Found {
+    /// Append the configurations of [`sweep_reusing`] at `p`, in its order.
+    pub fn sweep(
+        &mut self,
+        coverage: &Coverage<'_>,
+        p: DVec2,
+        rule: HeadingRule,
+        scratch: &mut SweepScratch,
+    ) {
+        if coverage.inside_obstacle(p).is_some() {
+            return;
+        }
+        let SweepScratch {
+            view,
+            visible,
+            arcs,
+            members,
+            offsets,
+            cliques,
+        } = scratch;
+        coverage.move_view(view, p);
+        let targets = &coverage.scenario().targets;
+        visible.clear();
+        visible.extend(view.targets(targets.len()).filter_map(|t| {
+            coverage.visible(view, t).map(|span| Visible {
+                target: t,
+                span,
+                bearing: polar(targets[t].midpoint() - p),
+            })
+        }));
+        if visible.is_empty() {
+            return;
+        }
+        let aov = coverage.scenario().camera.aov;
+        let tol = coverage.tolerance().angle;
+        if aov >= TAU - tol {
+            let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));
+            self.push_configuration(coverage, p, heading, visible);
+            return;
+        }
+        let first = self.len();
+
+        // Heading arcs: start angle in [0, 2π) and length.
+        arcs.clear();
+        arcs.extend(visible.iter().map(|v| {
+            let len = (aov - v.span.width).max(0.0);
+            (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
+        }));
+        cliques.visit(arcs, |active, centre, half| {
+            // The active arcs' targets, compacted without a branch per arc (which are active
+            // is unpredictable): every one is written, the active ones are kept.
+            members.clear();
+            members.resize(visible.len(), visible[0]);
+            let mut kept = 0;
+            for (v, &a) in visible.iter().zip(active) {
+                members[kept] = *v;
+                kept += usize::from(a);
+            }
+            members.truncate(kept);
+            let offset = optimal_offset(members, centre, half, rule, offsets);
+            let before = self.len();
+            self.push_configuration(coverage, p, centre + offset, members);
+            // An optimised heading at the very edge of the arc may lose a member to rounding:
+            // then the middle of the arc, which holds them all, is used.
+            if offset != 0.0 && self.len() > before && self.heads[before].len < members.len() as u32
+            {
+                self.truncate(before);
+                self.push_configuration(coverage, p, centre, members);
+            }
+        });
+        self.keep_maximal(first);
     }
 
-    // Heading arcs: start angle in [0, 2π) and length.
-    arcs.clear();
-    arcs.extend(visible.iter().map(|v| {
-        let len = (aov - v.span.width).max(0.0);
-        (normalize_pos(v.span.start + v.span.width - aov * 0.5), len)
-    }));
-    cliques.visit(arcs, |active, centre, half| {
-        // The active arcs' targets, compacted without a branch per arc (which are active is
-        // unpredictable): every one is written, the active ones are kept.
-        members.clear();
-        members.resize(visible.len(), visible[0]);
+    /// Drop the configurations from the `first`-th on whose cover set is contained in another's
+    /// of them (wider than 180°, a clique of the circle can be a smaller set in another part of
+    /// the circle), and duplicates; those kept are ordered by cover set.
+    fn keep_maximal(&mut self, first: usize) {
+        let Found { heads, covers } = self;
+        let region = &mut heads[first..];
+        if region.len() <= 1 {
+            return;
+        }
+        let set = |h: &Head| &covers[h.start as usize..(h.start + h.len) as usize];
+        region.sort_by(|x, y| y.len.cmp(&x.len).then(set(x).cmp(set(y))));
+        // Compact in place: the first `kept` are the maximal ones found so far.
         let mut kept = 0;
-        for (v, &a) in visible.iter().zip(active) {
-            members[kept] = *v;
-            kept += usize::from(a);
+        for i in 0..region.len() {
+            if !region[..kept]
+                .iter()
+                .any(|k| is_subset(set(&region[i]), set(k)))
+            {
+                region.swap(kept, i);
+                kept += 1;
+            }
         }
-        members.truncate(kept);
-        let offset = optimal_offset(members, centre, half, rule, offsets);
-        let before = out.len();
-        push_configuration(coverage, p, centre + offset, members, &mut out);
-        // An optimised heading at the very edge of the arc may lose a member to rounding:
-        // then the middle of the arc, which holds them all, is used.
-        if offset != 0.0 && out.len() > before && out[before].covers.len() < members.len() {
-            out.truncate(before);
-            push_configuration(coverage, p, centre, members, &mut out);
+        region[..kept].sort_by(|x, y| set(x).cmp(set(y)));
+        // The dropped ones' cover sets stay in the buffer, unreferenced.
+        heads.truncate(first + kept);
+    }
+
+    /// Round the heading to what a plan file stores, keep the members the predicate accepts at
+    /// that heading, and record the configuration. `members` are in ascending target order
+    /// (that of the view), so the cover set is too.
+    fn push_configuration(
+        &mut self,
+        coverage: &Coverage<'_>,
+        p: DVec2,
+        heading: f64,
+        members: &[Visible],
+    ) {
+        let heading_deg = normalize_signed(heading).to_degrees();
+        let alpha = heading_deg.to_radians();
+        let mut deviation = 0.0;
+        let start = self.covers.len();
+        for v in members {
+            if coverage.in_view(v.span, alpha).is_ok() {
+                self.covers.push(v.target as u32);
+                deviation += normalize_signed(v.bearing - alpha).abs();
+            }
         }
-    });
-    keep_maximal(out)
+        let len = self.covers.len() - start;
+        if len > 0 {
+            debug_assert!(
+                self.covers[start..].is_sorted(),
+                "members come in ascending target order"
+            );
+            self.heads.push(Head {
+                position: p,
+                heading_deg,
+                deviation,
+                start: start as u32,
+                len: len as u32,
+            });
+        }
+    }
 }
 
 /// The maximal cliques of closed circular arcs, each given as `(start, length)` with the start
@@ -282,32 +364,6 @@ impl CliqueScratch {
     }
 }
 
-/// Drop configurations whose cover set is contained in another's (wider than 180°, a clique of
-/// the circle can be a smaller set in another part of the circle), and duplicates; the result
-/// is ordered by cover set.
-fn keep_maximal(mut configs: Vec<Configuration>) -> Vec<Configuration> {
-    configs.sort_by(|x, y| {
-        y.covers
-            .len()
-            .cmp(&x.covers.len())
-            .then(x.covers.cmp(&y.covers))
-    });
-    // Compact in place: the first `kept` are the maximal ones found so far.
-    let mut kept = 0;
-    for i in 0..configs.len() {
-        if !configs[..kept]
-            .iter()
-            .any(|k| is_subset(&configs[i].covers, &k.covers))
-        {
-            configs.swap(kept, i);
-            kept += 1;
-        }
-    }
-    configs.truncate(kept);
-    configs.sort_by(|x, y| x.covers.cmp(&y.covers));
-    configs
-}
-
 /// Whether sorted `a` ⊆ sorted `b`.
 fn is_subset(a: &[u32], b: &[u32]) -> bool {
     let mut it = b.iter();
@@ -321,37 +377,6 @@ struct Visible {
     span: Span,
     /// Direction of the target's midpoint.
     bearing: f64,
-}
-
-/// Round the heading to what a plan file stores, keep the members the predicate accepts at
-/// that heading, and record the configuration. `members` are in ascending target order (that
-/// of the view), so the cover set is too.
-fn push_configuration(
-    coverage: &Coverage<'_>,
-    p: DVec2,
-    heading: f64,
-    members: &[Visible],
-    out: &mut Vec<Configuration>,
-) {
-    let heading_deg = normalize_signed(heading).to_degrees();
-    let alpha = heading_deg.to_radians();
-    let mut covers = Vec::with_capacity(members.len());
-    let mut deviation = 0.0;
-    for v in members {
-        if coverage.in_view(v.span, alpha).is_ok() {
-            covers.push(v.target as u32);
-            deviation += normalize_signed(v.bearing - alpha).abs();
-        }
-    }
-    if !covers.is_empty() {
-        debug_assert!(covers.is_sorted(), "members come in ascending target order");
-        out.push(Configuration {
-            position: p,
-            heading_deg,
-            covers,
-            deviation,
-        });
-    }
 }
 
 /// The offset from the arc's centre, within `±half`, that `rule` prefers.
