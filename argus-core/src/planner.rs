@@ -144,7 +144,8 @@ pub enum PlanError {
 /// assert_eq!(p.cameras[0].covers, ["t1", "t2"]);
 /// ```
 pub fn plan(scenario: &Scenario, options: &PlanOptions) -> Result<Plan, PlanError> {
-    plan_traced(scenario, options).map(|(plan, _)| plan)
+    // No trace is returned: its set system is not made.
+    plan_with(scenario, options, false).map(|(plan, _)| plan)
 }
 
 /// What the planner did, for inspection: the candidates it swept and the greedy selection step
@@ -175,6 +176,15 @@ pub struct GreedyStep {
 
 /// [`plan`], also returning the [`Trace`] of how the plan was made.
 pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, Trace), PlanError> {
+    plan_with(scenario, options, true)
+}
+
+/// [`plan_traced`], the trace's set system made only when `set_system` is set.
+fn plan_with(
+    scenario: &Scenario,
+    options: &PlanOptions,
+    set_system: bool,
+) -> Result<(Plan, Trace), PlanError> {
     let started = Instant::now();
     if !(options.eps_a.is_finite() && options.eps_a > 0.0) {
         return Err(PlanError::InvalidOption {
@@ -232,12 +242,13 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
         },
         _ => Selector::Greedy,
     };
-    let (mut plan, trace) = select(
+    let (mut plan, trace) = select_with(
         scenario,
         candidates,
         options.method.name(),
         options.heading,
         selector,
+        set_system,
     )?;
     if options.timings {
         plan.stats.seconds = Some(started.elapsed().as_secs_f64());
@@ -265,6 +276,18 @@ pub fn select(
     method: &str,
     heading: HeadingRule,
     selector: Selector,
+) -> Result<(Plan, Trace), PlanError> {
+    select_with(scenario, candidates, method, heading, selector, true)
+}
+
+/// [`select`], the trace's set system made only when `set_system` is set.
+fn select_with(
+    scenario: &Scenario,
+    candidates: Vec<Candidate>,
+    method: &str,
+    heading: HeadingRule,
+    selector: Selector,
+    set_system: bool,
 ) -> Result<(Plan, Trace), PlanError> {
     let coverage = Coverage::new(scenario);
     // Each rayon job sweeps a run of candidates into one buffer; the runs come back in
@@ -370,10 +393,14 @@ pub fn select(
         routes: Vec::new(),
     };
     // `distinct` is ascending: those configurations in sweep order, made in parallel.
-    let set_system = distinct
-        .par_iter()
-        .map(|&i| configurations.configuration(i))
-        .collect();
+    let set_system = if set_system {
+        distinct
+            .par_iter()
+            .map(|&i| configurations.configuration(i))
+            .collect()
+    } else {
+        Vec::new()
+    };
     let trace = Trace {
         candidates,
         candidate_cover,
