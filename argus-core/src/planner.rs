@@ -7,13 +7,14 @@ use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
+
+mod swept;
 use rayon::prelude::*;
-use rustc_hash::FxHasher;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::fmt;
-use std::hash::{BuildHasherDefault, Hash, Hasher};
 use std::str::FromStr;
 use std::time::Instant;
+use swept::{distinct_cover_sets, Swept};
 
 /// Which spatial discretiser proposes candidate locations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -408,129 +409,6 @@ fn select_with(
         set_system,
     };
     Ok((plan, trace))
-}
-
-/// Indices of the configurations kept for selection, ascending: of those with identical cover
-/// sets, the one with the least deviation (the earliest on ties).
-///
-/// The cover sets' hashes are computed in parallel; the serial pass only probes the table.
-fn distinct_cover_sets(configurations: &Swept) -> Vec<usize> {
-    let n = configurations.len();
-    let hashes: Vec<u64> = configurations
-        .runs
-        .par_iter()
-        .flat_map_iter(|run| {
-            (0..run.len()).map(|k| {
-                let mut h = FxHasher::default();
-                run.covers(k).hash(&mut h);
-                h.finish()
-            })
-        })
-        .collect();
-    // Per cover set, the least deviation found and where.
-    let mut best: HashMap<CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
-        HashMap::with_capacity_and_hasher(n / 2, Default::default());
-    let each = configurations
-        .runs
-        .iter()
-        .flat_map(|run| (0..run.len()).map(move |k| (run.covers(k), run.deviation(k))));
-    for (k, ((covers, deviation), &hash)) in each.zip(&hashes).enumerate() {
-        let key = CoverKey { hash, covers };
-        best.entry(key)
-            .and_modify(|kept| {
-                if deviation < kept.0 {
-                    *kept = (deviation, k);
-                }
-            })
-            .or_insert((deviation, k));
-    }
-    // Ascending without a sort: mark, then read the marks in order.
-    let mut kept = vec![false; n];
-    for &(_, k) in best.values() {
-        kept[k] = true;
-    }
-    (0..n).filter(|&k| kept[k]).collect()
-}
-
-/// The configurations of every candidate, in candidate order: the runs the sweep's rayon jobs
-/// filled, one after the other, addressed by a single index.
-struct Swept {
-    runs: Vec<Found>,
-    /// Index of each run's first configuration.
-    starts: Vec<usize>,
-    len: usize,
-}
-
-impl Swept {
-    fn new(runs: impl Iterator<Item = Found>) -> Self {
-        let runs: Vec<Found> = runs.filter(|r| !r.is_empty()).collect();
-        let mut starts = Vec::with_capacity(runs.len());
-        let mut len = 0;
-        for r in &runs {
-            starts.push(len);
-            len += r.len();
-        }
-        Swept { runs, starts, len }
-    }
-
-    fn len(&self) -> usize {
-        self.len
-    }
-
-    /// The run holding configuration `i`, and its place there.
-    fn locate(&self, i: usize) -> (&Found, usize) {
-        let r = self.starts.partition_point(|&s| s <= i) - 1;
-        (&self.runs[r], i - self.starts[r])
-    }
-
-    fn covers(&self, i: usize) -> &[u32] {
-        let (run, k) = self.locate(i);
-        run.covers(k)
-    }
-
-    fn deviation(&self, i: usize) -> f64 {
-        let (run, k) = self.locate(i);
-        run.deviation(k)
-    }
-
-    fn configuration(&self, i: usize) -> Configuration {
-        let (run, k) = self.locate(i);
-        run.configuration(k)
-    }
-}
-
-/// A cover set with its hash, computed beforehand.
-#[derive(PartialEq, Eq)]
-struct CoverKey<'a> {
-    hash: u64,
-    covers: &'a [u32],
-}
-
-impl Hash for CoverKey<'_> {
-    fn hash<H: Hasher>(&self, state: &mut H) {
-        state.write_u64(self.hash);
-    }
-}
-
-/// The hasher of [`CoverKey`]s: passes their precomputed hash through.
-#[derive(Default)]
-struct Prehashed(u64);
-
-impl Hasher for Prehashed {
-    fn write(&mut self, bytes: &[u8]) {
-        // Only `write_u64` is used by `CoverKey`; anything else is folded in, never lost.
-        for &b in bytes {
-            self.0 = self.0.rotate_left(8) ^ u64::from(b);
-        }
-    }
-
-    fn write_u64(&mut self, n: u64) {
-        self.0 = n;
-    }
-
-    fn finish(&self) -> u64 {
-        self.0
-    }
 }
 
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see
