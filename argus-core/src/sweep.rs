@@ -397,6 +397,17 @@ fn optimal_offset(
         HeadingRule::Middle => 0.0,
         HeadingRule::F1 => {
             let n = d.len();
+            // Most medians fall outside the arc and are clamped to its edge: when more than half
+            // the bearings lie beyond one edge, so does the median (both middle values of an
+            // even count), and the edge is the answer without selecting.
+            let above: usize = d.iter().map(|&x| usize::from(x > half)).sum();
+            let below: usize = d.iter().map(|&x| usize::from(x < -half)).sum();
+            if above > n / 2 {
+                return half;
+            }
+            if below > n / 2 {
+                return -half;
+            }
             let (_, &mut upper, _) = d.select_nth_unstable_by(n / 2, f64::total_cmp);
             if n % 2 == 1 {
                 upper
