@@ -585,4 +585,35 @@ mod tests {
         let s = row(3, 90.0);
         assert!(sweep(&Coverage::new(&s), DVec2::new(2.0, -5.0)).is_empty());
     }
+
+    #[test]
+    fn f1_offset_is_the_clamped_median() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut scratch = Vec::new();
+        for _ in 0..20_000 {
+            let n = rng.random_range(1..9);
+            // Few distinct bearings, so ties and bearings exactly on an edge are common.
+            let members: Vec<Visible> = (0..n)
+                .map(|t| Visible {
+                    target: t,
+                    span: Span {
+                        start: 0.0,
+                        width: 0.1,
+                    },
+                    bearing: rng.random_range(-4..=4) as f64 * 0.25,
+                })
+                .collect();
+            let half = rng.random_range(0..=4) as f64 * 0.25;
+            let mut d: Vec<f64> = members.iter().map(|v| v.bearing).collect();
+            d.sort_by(f64::total_cmp);
+            let median = if n % 2 == 1 {
+                d[n / 2]
+            } else {
+                (d[n / 2 - 1] + d[n / 2]) * 0.5
+            };
+            let got = optimal_offset(&members, 0.0, half, HeadingRule::F1, &mut scratch);
+            assert_eq!(got, median.clamp(-half, half), "{d:?} ±{half}");
+        }
+    }
 }
