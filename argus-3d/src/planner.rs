@@ -419,8 +419,7 @@ fn select(n: usize, found: &[Vec<f64>], sets: &[CandidateSet<'_>]) -> Vec<usize>
         .map(|h| {
             let at: Vec<usize> = (0..sets.len()).filter(|&i| found[i].contains(h)).collect();
             let subset: Vec<CandidateSet<'_>> = at.iter().map(|&i| sets[i]).collect();
-            let chosen: Vec<usize> = greedy(n, &subset).into_iter().map(|k| at[k]).collect();
-            chosen
+            greedy(n, &subset).into_iter().map(|k| at[k]).collect()
         })
         .collect();
     singles
