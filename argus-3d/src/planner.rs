@@ -36,7 +36,8 @@ pub struct Options {
     /// How far a camera stays from every wall, roof edge and person, metres (default 1): a
     /// drone is not a point, and one planned 0.3 m from a wall hits it. A candidate is dropped
     /// when a wall's footprint comes within this distance horizontally while the wall reaches
-    /// within it of the altitude. 0 keeps every candidate, as the paper's model has them.
+    /// within it of the altitude. 0 keeps every candidate, as the paper's model has them;
+    /// negative or non-finite values are refused ([`PlanError::InvalidOption`]).
     pub standoff_m: f64,
 }
 
@@ -183,6 +184,15 @@ fn plan_impl(
                 message: format!("is {r}, must be positive"),
             });
         }
+    }
+    if !(options.standoff_m >= 0.0 && options.standoff_m.is_finite()) {
+        return Err(PlanError::InvalidOption {
+            option: "standoff",
+            message: format!(
+                "is {}, must be a non-negative number of metres",
+                options.standoff_m
+            ),
+        });
     }
     let started = std::time::Instant::now();
     let coverage = Coverage3::new(scenario);

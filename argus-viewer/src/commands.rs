@@ -50,6 +50,9 @@ pub struct PlanArgs {
     pub altitudes: Option<Altitudes>,
     /// Preferred altitude for 3D planning (overrides the scenario's).
     pub preferred_altitude: Option<f64>,
+    /// How far a 3D plan's cameras stay from walls, metres ([`argus_3d::Options::standoff_m`]
+    /// when `None`).
+    pub standoff: Option<f64>,
     /// Where to write the plan; standard output when `None`.
     pub output: Option<PathBuf>,
     /// Where to write the set system selected from, if anywhere.
@@ -80,6 +83,12 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
             args.scenario.display()
         )));
     }
+    if args.standoff.is_some() && !slice {
+        return Err(CliError::input(format!(
+            "{}: --standoff applies to 3D planning (--method slice); the 2D planners' cameras are points",
+            args.scenario.display()
+        )));
+    }
     if let Some(a) = args.altitudes {
         scenario.altitudes = Altitudes {
             preferred: scenario.altitudes.preferred,
@@ -96,8 +105,13 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     }
     let started = Instant::now();
     let want_sets = args.dump_set_system.is_some();
-    let (mut plan, trace, set_system) =
-        run_planner(&scenario, args.planner, &args.options, want_sets)?;
+    let (mut plan, trace, set_system) = run_planner(
+        &scenario,
+        args.planner,
+        &args.options,
+        args.standoff,
+        want_sets,
+    )?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let fleet = match (&scenario.fleet, args.drones) {
         (Some(f), k) => Some(Fleet {
@@ -171,19 +185,22 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
 
 /// Plan `scenario` with `planner` (`Auto`: slice for 3D scenarios, else BCPF): the plan, and
 /// the 2D planners' trace for the recording. The 3D planner reads `eps_a`, `eps_r` and
-/// `timings` of `options`.
+/// `timings` of `options`, and `standoff` (its default when `None`).
 fn run_planner(
     scenario: &Scenario,
     planner: Planner,
     options: &PlanOptions,
+    standoff: Option<f64>,
     want_sets: bool,
 ) -> Result<(Plan, Option<argus_core::Trace>, Option<SetSystem>), CliError> {
     if planner.slices(scenario) {
+        let defaults = argus_3d::Options::default();
         let options = argus_3d::Options {
             eps_a: options.eps_a,
             eps_r: options.eps_r,
             timings: options.timings,
-            ..Default::default()
+            standoff_m: standoff.unwrap_or(defaults.standoff_m),
+            ..defaults
         };
         if want_sets {
             let (plan, sets) =
@@ -457,7 +474,13 @@ fn fly_routes(
     options: argus_sim::SimOptions,
 ) -> Result<Output, CliError> {
     let started = Instant::now();
-    let (mut plan, ..) = run_planner(scenario, Planner::Auto, &PlanOptions::default(), false)?;
+    let (mut plan, ..) = run_planner(
+        scenario,
+        Planner::Auto,
+        &PlanOptions::default(),
+        None,
+        false,
+    )?;
     let routing = crate::fleet::route_plan(scenario, &mut plan, fleet, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {

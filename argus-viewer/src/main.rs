@@ -51,6 +51,11 @@ enum Command {
         /// altitude [default: the scenario's, else the lowest].
         #[arg(long, value_name = "M")]
         preferred_altitude: Option<f64>,
+        /// 3D: how far every camera stays from walls, roof edges and people, metres; a
+        /// candidate closer is dropped (0 keeps them all, as the paper's point model does)
+        /// [default: 1].
+        #[arg(long, value_name = "M")]
+        standoff: Option<f64>,
         /// Grid baseline: grid spacing, metres (the paper uses 10, 5 and 2).
         #[arg(long, default_value_t = 5.0, value_name = "M")]
         eps: f64,
@@ -378,6 +383,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             method,
             altitudes,
             preferred_altitude,
+            standoff,
             eps,
             heading,
             eps_a,
@@ -395,6 +401,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             planner: method.unwrap_or(Planner::Auto),
             altitudes,
             preferred_altitude,
+            standoff,
             options: PlanOptions {
                 method: Method::Bcpf,
                 eps_a,

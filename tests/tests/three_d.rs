@@ -263,3 +263,78 @@ fn the_fleet_vehicle_is_validated_and_used() {
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("viewpoints visited: 11 of 11"), "{err}");
 }
+
+/// Horizontal distance from `p` to the segment `a b`.
+fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
+}
+
+fn xy(v: &Value) -> [f64; 2] {
+    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
+}
+
+#[test]
+fn standoff_keeps_cameras_away_from_walls() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("plaza-3d.json");
+    let scenario = read(&s);
+    let out = dir.path().join("p.json");
+    let standoff = 2.5;
+    let (code, err) = plan(&s, &out, &["--standoff", "2.5"]);
+    assert_eq!(code, 0, "{err}");
+    let planned = read(&out);
+    let (code, report, _) = parts(&argus(["verify".as_ref(), s.as_os_str(), out.as_os_str()]));
+    assert_eq!(code, 0, "{report}");
+    // Walls: obstacle edges and targets (people), each reaching from the ground to its height.
+    let mut walls: Vec<([f64; 2], [f64; 2], f64)> = Vec::new();
+    for o in scenario["obstacles"].as_array().unwrap() {
+        let pts: Vec<[f64; 2]> = o["points"].as_array().unwrap().iter().map(xy).collect();
+        let h = o["height"].as_f64().unwrap();
+        let closing = o["closed"].as_bool().unwrap_or(false);
+        for w in pts.windows(2) {
+            walls.push((w[0], w[1], h));
+        }
+        if closing {
+            walls.push((pts[pts.len() - 1], pts[0], h));
+        }
+    }
+    for t in scenario["targets"].as_array().unwrap() {
+        walls.push((xy(&t["a"]), xy(&t["b"]), t["height"].as_f64().unwrap()));
+    }
+    let cameras = planned["cameras"].as_array().unwrap();
+    assert!(!cameras.is_empty());
+    for c in cameras {
+        let p = xy(&c["position"]);
+        let z = c["position"][2].as_f64().unwrap();
+        for &(a, b, h) in &walls {
+            if h > z - standoff {
+                let d = distance_to_segment(p, a, b);
+                assert!(d >= standoff - 1e-9, "{c} is {d} m from a wall {h} m high");
+            }
+        }
+    }
+
+    // No standoff keeps more candidates than the default 1 m; bad values and 2D scenarios are
+    // refused.
+    let candidates = |extra: &[&str]| {
+        let (code, err) = plan(&s, &out, extra);
+        assert_eq!(code, 0, "{err}");
+        read(&out)["stats"]["candidates"].as_u64().unwrap()
+    };
+    assert!(candidates(&["--standoff", "0"]) > candidates(&[]));
+    for bad in ["-1", "nan", "inf"] {
+        let (code, err) = plan(&s, &out, &[&format!("--standoff={bad}")]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains("standoff"), "{err}");
+    }
+    let (code, err) = plan(&dataset("courtyard.json"), &out, &["--standoff", "1"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--standoff applies to 3D"), "{err}");
+}
