@@ -10,7 +10,7 @@ use crate::sweep::{sweep, Configuration3};
 use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
 use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
-use argus_core::geometry::{normalize_signed, point_segment_distance, winding_number, Segment};
+use argus_core::geometry::{normalize_signed, point_segment_distance, Segment};
 use argus_core::planner::{failure_key, tally};
 use argus_core::set_cover::{greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
@@ -324,12 +324,11 @@ fn clear_of_walls(coverage: &Coverage3<'_>, p: DVec3, standoff: f64, near: &mut 
         let beside = r.z0 < p.z + standoff && r.z1 > p.z - standoff;
         !(beside && point_segment_distance(q, &Segment::new(r.a, r.b)) < standoff)
     });
-    // Nor just above a roof.
-    let over_roof = coverage.scenario().obstacles.iter().any(|o| {
-        o.closed
-            && o.height.is_some_and(|h| p.z < h + standoff)
-            && winding_number(&o.points, q) != 0
-    });
+    // Nor inside a closed obstacle or within `standoff` above its roof.
+    let over_roof = coverage
+        .scene()
+        .inside_obstacle(p - DVec3::Z * standoff)
+        .is_some();
     walls_clear && !over_roof
 }
 
