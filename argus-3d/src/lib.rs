@@ -22,6 +22,6 @@ pub mod sweep;
 pub mod verify;
 
 pub use coverage::{Coverage3, Pose3};
-pub use planner::{plan, plan_with_set_system, Margin, Options, METHOD};
+pub use planner::{plan, plan_with_set_system, Margin, Options, METHOD, METHOD_EXACT};
 pub use sweep::Configuration3;
 pub use verify::verify;

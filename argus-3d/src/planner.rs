@@ -11,8 +11,8 @@ use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
 use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
 use argus_core::geometry::{normalize_signed, point_segment_distance, Segment};
-use argus_core::planner::{failure_key, tally};
-use argus_core::set_cover::{greedy, CandidateSet};
+use argus_core::planner::{failure_key, tally, Selector};
+use argus_core::set_cover::{exact, greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -20,6 +20,9 @@ use std::collections::HashMap;
 
 /// The method name written to plan files.
 pub const METHOD: &str = "slice";
+
+/// The plan's `method` when the slice planner selects the optimum ([`Selector::Exact`]).
+pub const METHOD_EXACT: &str = "slice-exact";
 
 /// How to plan in 3D.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,6 +42,11 @@ pub struct Options {
     /// within it of the altitude. 0 keeps every candidate, as the paper's model has them;
     /// negative or non-finite values are refused ([`PlanError::InvalidOption`]).
     pub standoff_m: f64,
+    /// How the cameras are chosen from the configurations: greedy (the default; the fewest of
+    /// greedy over the band and over each altitude's share), or the optimum over the same
+    /// configurations ([`argus_core::set_cover::exact`], the plan's method then
+    /// [`METHOD_EXACT`], its stats the LP bound and whether the optimum is proven).
+    pub selector: Selector,
 }
 
 impl Default for Options {
@@ -49,6 +57,7 @@ impl Default for Options {
             timings: false,
             margin: Margin::default(),
             standoff_m: 1.0,
+            selector: Selector::Greedy,
         }
     }
 }
@@ -194,6 +203,17 @@ fn plan_impl(
             ),
         });
     }
+    if let Selector::Exact {
+        time_limit: Some(t),
+    } = options.selector
+    {
+        if !(t >= 0.0 && t.is_finite()) {
+            return Err(PlanError::InvalidOption {
+                option: "time-limit",
+                message: format!("is {t}, must be a non-negative number of seconds"),
+            });
+        }
+    }
     let started = std::time::Instant::now();
     let coverage = Coverage3::new(scenario);
     let view = options.margin.narrow(&scenario.camera);
@@ -212,7 +232,13 @@ fn plan_impl(
         })
         .collect();
     let n = scenario.targets.len();
-    let chosen = select(n, &found, &sets);
+    let (chosen, lower_bound, optimal) = match options.selector {
+        Selector::Greedy => (select(n, &found, &sets), None, None),
+        Selector::Exact { time_limit } => {
+            let best = exact(n, &sets, time_limit).map_err(|e| PlanError::Solver(e.to_string()))?;
+            (best.chosen, Some(best.lower_bound), Some(best.optimal))
+        }
+    };
     let set_system = with_sets.then(|| {
         let mut sets = SetSystem::new(scenario);
         for c in &kept {
@@ -259,14 +285,19 @@ fn plan_impl(
     let plan = Plan {
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
-        method: METHOD.to_string(),
+        method: match options.selector {
+            Selector::Greedy => METHOD,
+            Selector::Exact { .. } => METHOD_EXACT,
+        }
+        .to_string(),
         cameras,
         uncoverable,
         stats: Stats {
             candidates: candidates.len(),
             configurations: swept,
             seconds: options.timings.then(|| started.elapsed().as_secs_f64()),
-            ..Default::default()
+            lower_bound,
+            optimal,
         },
         routes: Vec::new(),
     };

@@ -6,6 +6,7 @@ use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic, SetSystem};
 use argus_core::generate::{generate as generate_scenario, GenerateOptions};
 use argus_core::model::{Altitudes, Fleet};
+use argus_core::planner::Selector;
 use argus_core::set_cover::SOLVER;
 use argus_core::{
     plan_traced, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
@@ -21,8 +22,12 @@ pub enum Planner {
     Auto,
     /// A 2D method of `argus_core`.
     Flat(Method),
-    /// The 3D slice planner of `argus_3d`.
-    Slice,
+    /// The 3D slice planner of `argus_3d`; `exact`: the optimum selection over its
+    /// configurations instead of greedy.
+    Slice {
+        /// Select with the integer program (`slice-exact`).
+        exact: bool,
+    },
 }
 
 impl Planner {
@@ -31,7 +36,7 @@ impl Planner {
         match self {
             Planner::Auto => scenario.is_3d(),
             Planner::Flat(_) => false,
-            Planner::Slice => true,
+            Planner::Slice { .. } => true,
         }
     }
 }
@@ -79,7 +84,7 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     }
     if !slice && scenario.is_3d() {
         return Err(CliError::input(format!(
-            "{}: the scenario is 3D (it has heights); plan it with --method slice, the default for it",
+            "{}: the scenario is 3D (it has heights); plan it with --method slice, the default for it, or slice-exact",
             args.scenario.display()
         )));
     }
@@ -184,8 +189,9 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
 }
 
 /// Plan `scenario` with `planner` (`Auto`: slice for 3D scenarios, else BCPF): the plan, and
-/// the 2D planners' trace for the recording. The 3D planner reads `eps_a`, `eps_r` and
-/// `timings` of `options`, and `standoff` (its default when `None`).
+/// the 2D planners' trace for the recording. The 3D planner reads `eps_a`, `eps_r`,
+/// `timings` and (`slice-exact`) `time_limit` of `options`, and `standoff` (its default when
+/// `None`).
 fn run_planner(
     scenario: &Scenario,
     planner: Planner,
@@ -200,6 +206,12 @@ fn run_planner(
             eps_r: options.eps_r,
             timings: options.timings,
             standoff_m: standoff.unwrap_or(defaults.standoff_m),
+            selector: match planner {
+                Planner::Slice { exact: true } => Selector::Exact {
+                    time_limit: options.time_limit,
+                },
+                _ => Selector::Greedy,
+            },
             ..defaults
         };
         if want_sets {

@@ -38,8 +38,9 @@ enum Command {
         /// Planner: bcpf (2D BCPF sampling), approx (2D comprehensive discretisation, the
         /// O(log n) approximation; small scenarios), exact (the optimum cover of approx's
         /// configurations, an integer program), grid (the 2D uniform grid baseline), point (the
-        /// point-model baseline: its covers are claims, `argus verify` shows which are false) or
-        /// slice (3D: one 2D problem per flying altitude) [default: slice when a target or
+        /// point-model baseline: its covers are claims, `argus verify` shows which are false),
+        /// slice (3D: one 2D problem per flying altitude) or slice-exact (3D: the optimum cover
+        /// of slice's configurations, an integer program) [default: slice when a target or
         /// obstacle has a height, else bcpf].
         #[arg(long, value_parser = parse_method)]
         method: Option<Planner>,
@@ -76,8 +77,8 @@ enum Command {
         /// Record the planning time in stats.seconds (the file then differs run to run).
         #[arg(long)]
         timings: bool,
-        /// exact: stop the integer program after S seconds; the plan then says whether it is
-        /// proven optimal (stats.optimal) [default: no limit].
+        /// exact, slice-exact: stop the integer program after S seconds; the plan then says
+        /// whether it is proven optimal (stats.optimal) [default: no limit].
         #[arg(long, value_name = "S")]
         time_limit: Option<f64>,
         /// Also write the configurations the cameras were selected from, as JSON
@@ -323,9 +324,10 @@ fn parse_heading(s: &str) -> Result<HeadingRule, String> {
 
 fn parse_method(s: &str) -> Result<Planner, String> {
     match s {
-        "slice" => Ok(Planner::Slice),
+        "slice" => Ok(Planner::Slice { exact: false }),
+        "slice-exact" => Ok(Planner::Slice { exact: true }),
         other => other.parse::<Method>().map(Planner::Flat).map_err(|_| {
-            format!("unknown method \"{other}\"; expected one of: bcpf, approx, exact, grid, point, slice")
+            format!("unknown method \"{other}\"; expected one of: bcpf, approx, exact, grid, point, slice, slice-exact")
         }),
     }
 }

@@ -338,3 +338,55 @@ fn standoff_keeps_cameras_away_from_walls() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--standoff applies to 3D"), "{err}");
 }
+
+#[test]
+fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
+    // Plaza seed 2: greedy needs 9 drones, the optimum over the same configurations 8.
+    let dir = tempfile::tempdir().unwrap();
+    let s = dir.path().join("plaza-2.json");
+    let (code, _, err) = parts(&argus([
+        "generate".as_ref(),
+        "--plaza".as_ref(),
+        "--seed".as_ref(),
+        "2".as_ref(),
+        "-o".as_ref(),
+        s.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    let (greedy, exact) = (dir.path().join("g.json"), dir.path().join("e.json"));
+    assert_eq!(plan(&s, &greedy, &[]).0, 0);
+    let (code, err) = plan(&s, &exact, &["--method", "slice-exact"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.starts_with("slice-exact: ") && err.contains("proven optimal"),
+        "{err}"
+    );
+    let (g, e) = (read(&greedy), read(&exact));
+    assert_eq!(e["method"], "slice-exact");
+    assert_eq!(e["stats"]["optimal"], true);
+    assert_eq!(g["stats"]["configurations"], e["stats"]["configurations"]);
+    let count = |p: &Value| p["cameras"].as_array().unwrap().len();
+    assert!(
+        count(&e) < count(&g),
+        "exact {} greedy {}",
+        count(&e),
+        count(&g)
+    );
+    assert!(e["stats"]["lower_bound"].as_u64().unwrap() <= count(&e) as u64);
+    let (code, report, _) = parts(&argus([
+        "verify".as_ref(),
+        s.as_os_str(),
+        exact.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{report}");
+
+    let (code, err) = plan(&s, &exact, &["--method", "slice-exact", "--time-limit=-1"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("time-limit"), "{err}");
+    let (code, err) = plan(
+        &dataset("courtyard.json"),
+        &exact,
+        &["--method", "slice-exact"],
+    );
+    assert_eq!(code, 2, "{err}");
+}
