@@ -161,6 +161,18 @@ pub struct Candidate3 {
 /// let z = p.cameras[0].position.z.unwrap();
 /// assert!(z > 2.5, "flies over the wall: {z}");
 /// assert!(argus_3d::verify(&s, &p).passed());
+///
+/// // The optimum over the same configurations: never more cameras, and proven here.
+/// use argus_core::planner::Selector;
+/// let exact = Options {
+///     selector: Selector::Exact { time_limit: None },
+///     ..Options::default()
+/// };
+/// let best = plan(&s, &exact).unwrap();
+/// assert_eq!(best.method, argus_3d::METHOD_EXACT);
+/// assert_eq!(best.stats.optimal, Some(true));
+/// assert!(best.cameras.len() <= p.cameras.len());
+/// assert!(argus_3d::verify(&s, &best).passed());
 /// ```
 pub fn plan(scenario: &Scenario, options: &Options) -> Result<Plan, PlanError> {
     plan_impl(scenario, options, false).map(|(plan, _)| plan)
