@@ -12,7 +12,7 @@ use argus_core::candidates::BcpfSampling;
 use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
 use argus_core::geometry::{normalize_signed, point_segment_distance, Segment};
 use argus_core::planner::{failure_key, tally, Selector};
-use argus_core::set_cover::{exact, greedy, CandidateSet};
+use argus_core::set_cover::{greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -244,13 +244,9 @@ fn plan_impl(
         })
         .collect();
     let n = scenario.targets.len();
-    let (chosen, lower_bound, optimal) = match options.selector {
-        Selector::Greedy => (select(n, &found, &sets), None, None),
-        Selector::Exact { time_limit } => {
-            let best = exact(n, &sets, time_limit).map_err(|e| PlanError::Solver(e.to_string()))?;
-            (best.chosen, Some(best.lower_bound), Some(best.optimal))
-        }
-    };
+    let (chosen, lower_bound, optimal) = options
+        .selector
+        .choose(n, &sets, || select(n, &found, &sets))?;
     let set_system = with_sets.then(|| {
         let mut sets = SetSystem::new(scenario);
         for c in &kept {

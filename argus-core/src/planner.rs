@@ -270,6 +270,41 @@ pub enum Selector {
     },
 }
 
+/// The sets a [`Selector`] chose, and for the optimum the LP bound and whether it is proven (the
+/// plan's `stats.lower_bound` and `stats.optimal`).
+pub type Selection = (Vec<usize>, Option<usize>, Option<bool>);
+
+impl Selector {
+    /// Choose from `sets` over `universe` elements: `greedy()` for [`Selector::Greedy`] (each
+    /// planner has its own), the integer program for [`Selector::Exact`].
+    ///
+    /// ```
+    /// use argus_core::planner::Selector;
+    /// use argus_core::set_cover::{greedy, CandidateSet};
+    /// let sets = [&[0, 1][..], &[1, 2], &[0], &[2]].map(|e| CandidateSet { elements: e, cost: 0.0 });
+    /// let exact = Selector::Exact { time_limit: None };
+    /// let (chosen, bound, optimal) = exact.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// assert_eq!((chosen.len(), bound, optimal), (2, Some(2), Some(true)));
+    /// let (chosen, bound, _) = Selector::Greedy.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// assert_eq!((chosen.len(), bound), (2, None));
+    /// ```
+    pub fn choose(
+        self,
+        universe: usize,
+        sets: &[CandidateSet<'_>],
+        greedy: impl FnOnce() -> Vec<usize>,
+    ) -> Result<Selection, PlanError> {
+        match self {
+            Selector::Greedy => Ok((greedy(), None, None)),
+            Selector::Exact { time_limit } => {
+                let best = exact(universe, sets, time_limit)
+                    .map_err(|e| PlanError::Solver(e.to_string()))?;
+                Ok((best.chosen, Some(best.lower_bound), Some(best.optimal)))
+            }
+        }
+    }
+}
+
 /// Sweep every candidate, select, and write the plan. Shared by every method.
 pub fn select(
     scenario: &Scenario,
@@ -317,14 +352,8 @@ fn select_with(
             cost: configurations.deviation(i),
         })
         .collect();
-    let (chosen, lower_bound, optimal) = match selector {
-        Selector::Greedy => (greedy(scenario.targets.len(), &sets), None, None),
-        Selector::Exact { time_limit } => {
-            let best = exact(scenario.targets.len(), &sets, time_limit)
-                .map_err(|e| PlanError::Solver(e.to_string()))?;
-            (best.chosen, Some(best.lower_bound), Some(best.optimal))
-        }
-    };
+    let n = scenario.targets.len();
+    let (chosen, lower_bound, optimal) = selector.choose(n, &sets, || greedy(n, &sets))?;
 
     // Every cover set is among the distinct ones.
     let mut coverable = vec![false; scenario.targets.len()];
