@@ -2,6 +2,8 @@
 //! checked in 3D, 3D fields are validated, and the recording carries altitudes.
 
 mod common;
+use argus_core::file::{read_plan, read_scenario};
+use argus_core::geometry::point_segment_distance;
 use common::{argus, dataset, parts};
 use serde_json::Value;
 use std::path::Path;
@@ -264,59 +266,35 @@ fn the_fleet_vehicle_is_validated_and_used() {
     assert!(err.contains("viewpoints visited: 11 of 11"), "{err}");
 }
 
-/// Horizontal distance from `p` to the segment `a b`.
-fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
-}
-
-fn xy(v: &Value) -> [f64; 2] {
-    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
-}
-
 #[test]
 fn standoff_keeps_cameras_away_from_walls() {
     let dir = tempfile::tempdir().unwrap();
     let s = dataset("plaza-3d.json");
-    let scenario = read(&s);
+    let scenario = read_scenario(&s).unwrap();
     let out = dir.path().join("p.json");
     let standoff = 2.5;
     let (code, err) = plan(&s, &out, &["--standoff", "2.5"]);
     assert_eq!(code, 0, "{err}");
-    let planned = read(&out);
     let (code, report, _) = parts(&argus(["verify".as_ref(), s.as_os_str(), out.as_os_str()]));
     assert_eq!(code, 0, "{report}");
-    // Walls: obstacle edges and targets (people), each reaching from the ground to its height.
-    let mut walls: Vec<([f64; 2], [f64; 2], f64)> = Vec::new();
-    for o in scenario["obstacles"].as_array().unwrap() {
-        let pts: Vec<[f64; 2]> = o["points"].as_array().unwrap().iter().map(xy).collect();
-        let h = o["height"].as_f64().unwrap();
-        let closing = o["closed"].as_bool().unwrap_or(false);
-        for w in pts.windows(2) {
-            walls.push((w[0], w[1], h));
-        }
-        if closing {
-            walls.push((pts[pts.len() - 1], pts[0], h));
-        }
-    }
-    for t in scenario["targets"].as_array().unwrap() {
-        walls.push((xy(&t["a"]), xy(&t["b"]), t["height"].as_f64().unwrap()));
-    }
-    let cameras = planned["cameras"].as_array().unwrap();
-    assert!(!cameras.is_empty());
-    for c in cameras {
-        let p = xy(&c["position"]);
-        let z = c["position"][2].as_f64().unwrap();
-        for &(a, b, h) in &walls {
-            if h > z - standoff {
-                let d = distance_to_segment(p, a, b);
-                assert!(d >= standoff - 1e-9, "{c} is {d} m from a wall {h} m high");
+    // Walls: obstacle edges from the ground up, and targets (people) over their height.
+    let walls = scenario.obstacles.iter().flat_map(|o| {
+        o.edges()
+            .map(|e| (e, 0.0, o.height.unwrap_or(f64::INFINITY)))
+    });
+    let people = scenario
+        .targets
+        .iter()
+        .map(|t| (t.segment(), t.base, t.top()));
+    let walls: Vec<_> = walls.chain(people).collect();
+    let planned = read_plan(&out, &scenario).unwrap();
+    assert!(!planned.cameras.is_empty());
+    for c in &planned.cameras {
+        let (q, z) = (c.position.xy(), c.position.z.unwrap());
+        for (seg, z0, z1) in &walls {
+            if *z0 < z + standoff && *z1 > z - standoff {
+                let d = point_segment_distance(q, seg);
+                assert!(d >= standoff - 1e-9, "{} is {d} m from a wall", c.id);
             }
         }
     }
