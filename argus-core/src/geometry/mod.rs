@@ -10,7 +10,7 @@ pub mod orient;
 pub mod polygon;
 pub mod segment;
 
-pub use angle::{angle_between, normalize_pos, normalize_signed, polar};
+pub use angle::{angle_between, atan2, normalize_pos, normalize_signed, polar};
 pub use curve::{Crossing, Curve};
 pub use orient::{orient, Side};
 pub use polygon::winding_number;
