@@ -14,7 +14,7 @@
 use crate::coverage::{Coverage, Span, View};
 use crate::geometry::{normalize_pos, normalize_signed, polar};
 use glam::DVec2;
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 mod found;
 pub use found::Found;
@@ -178,6 +178,7 @@ impl Found {
             return;
         }
         let first = self.len();
+        let mut lost_members = false;
 
         // Heading arcs: start angle in [0, 2π) and length.
         arcs.clear();
@@ -201,40 +202,48 @@ impl Found {
             self.push_configuration(coverage, p, centre + offset, members);
             // An optimised heading at the very edge of the arc may lose a member to rounding:
             // then the middle of the arc, which holds them all, is used.
-            if offset != 0.0 && self.len() > before && self.heads[before].len < members.len() as u32
-            {
+            let whole = |found: &Found| {
+                found.len() > before && found.heads[before].len == members.len() as u32
+            };
+            if offset != 0.0 && !whole(self) {
                 self.truncate(before);
                 self.push_configuration(coverage, p, centre, members);
             }
+            lost_members |= !whole(self);
         });
-        self.keep_maximal(first);
+        // Cliques of arcs shorter than a half-turn are never contained in one another (two arcs
+        // that both held the points of two cliques would cover the circle), so only a camera
+        // wider than 180°, or a member lost to rounding, can leave a configuration that another
+        // one contains.
+        if aov >= PI - tol || lost_members {
+            self.keep_maximal(first);
+        }
     }
 
     /// Drop the configurations from the `first`-th on whose cover set is contained in another's
-    /// of them (wider than 180°, a clique of the circle can be a smaller set in another part of
-    /// the circle), and duplicates; those kept are ordered by cover set.
+    /// of them, and duplicates but the first; those kept stay in sweep order.
     fn keep_maximal(&mut self, first: usize) {
         let Found { heads, covers } = self;
-        let region = &mut heads[first..];
-        if region.len() <= 1 {
-            return;
-        }
+        let region = &heads[first..];
         let set = |h: &Head| &covers[h.start as usize..(h.start + h.len) as usize];
-        region.sort_by(|x, y| y.len.cmp(&x.len).then(set(x).cmp(set(y))));
-        // Compact in place: the first `kept` are the maximal ones found so far.
-        let mut kept = 0;
-        for i in 0..region.len() {
-            if !region[..kept]
-                .iter()
-                .any(|k| is_subset(set(&region[i]), set(k)))
-            {
-                region.swap(kept, i);
+        let dominated: Vec<bool> = (0..region.len())
+            .map(|i| {
+                let h = &region[i];
+                (0..region.len()).any(|j| {
+                    let o = &region[j];
+                    j != i && (h.len < o.len || j < i) && is_subset(set(h), set(o))
+                })
+            })
+            .collect();
+        let mut kept = first;
+        for (i, dominated) in dominated.into_iter().enumerate() {
+            if !dominated {
+                heads[kept] = heads[first + i];
                 kept += 1;
             }
         }
-        region[..kept].sort_by(|x, y| set(x).cmp(set(y)));
         // The dropped ones' cover sets stay in the buffer, unreferenced.
-        heads.truncate(first + kept);
+        heads.truncate(kept);
     }
 
     /// Round the heading to what a plan file stores, keep the members the predicate accepts at
@@ -504,6 +513,52 @@ mod tests {
                 assert_eq!(got, brute_maximal(&cov, p), "aov {aov} at {p}");
             }
         }
+    }
+
+    #[test]
+    fn no_configuration_is_contained_in_another_of_its_location() {
+        use crate::generate::{generate, GenerateOptions};
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let mut configurations = 0;
+        for (seed, aov_deg) in [
+            (1, 40.0),
+            (2, 100.0),
+            (3, 170.0),
+            (4, 179.9),
+            (5, 200.0),
+            (6, 300.0),
+        ] {
+            let options = GenerateOptions {
+                targets: 60,
+                seed,
+                width: 40.0,
+                height: 40.0,
+                aov_deg,
+                r_max: 25.0,
+                obstacles: 4,
+                ..GenerateOptions::default()
+            };
+            let file = generate(&options).unwrap();
+            let s = crate::file::validate_scenario(&file, "random").unwrap();
+            let cov = Coverage::new(&s);
+            for _ in 0..300 {
+                let p = DVec2::new(rng.random_range(-5.0..45.0), rng.random_range(-5.0..45.0));
+                let found = sweep_with(&cov, p, HeadingRule::F1);
+                configurations += found.len();
+                for (i, a) in found.iter().enumerate() {
+                    for (j, b) in found.iter().enumerate() {
+                        assert!(
+                            i == j || !is_subset(&a.covers, &b.covers),
+                            "θ {aov_deg}° at {p}: {:?} ⊆ {:?}",
+                            a.covers,
+                            b.covers
+                        );
+                    }
+                }
+            }
+        }
+        assert!(configurations > 3000, "{configurations}");
     }
 
     #[test]
