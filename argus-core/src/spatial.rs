@@ -13,7 +13,10 @@ pub struct SegmentGrid {
     cell: f64,
     nx: usize,
     ny: usize,
-    cells: Vec<Vec<u32>>,
+    /// The segments of cell `c` (row-major) are `members[starts[c]..starts[c + 1]]`: a row of
+    /// cells is one contiguous run, scanned by a query without a loop per cell.
+    starts: Vec<u32>,
+    members: Vec<u32>,
     boxes: Vec<(DVec2, DVec2)>,
 }
 
@@ -32,7 +35,8 @@ impl SegmentGrid {
                 cell: 1.0,
                 nx: 1,
                 ny: 1,
-                cells: vec![Vec::new()],
+                starts: vec![0, 0],
+                members: Vec::new(),
                 boxes,
             };
         }
@@ -50,7 +54,8 @@ impl SegmentGrid {
             cell,
             nx,
             ny,
-            cells: Vec::new(),
+            starts: Vec::new(),
+            members: Vec::new(),
             boxes,
         };
         for (i, b) in grid.boxes.iter().enumerate() {
@@ -62,7 +67,11 @@ impl SegmentGrid {
                 }
             }
         }
-        grid.cells = cells;
+        grid.starts.push(0);
+        for c in &cells {
+            grid.members.extend(c);
+            grid.starts.push(grid.members.len() as u32);
+        }
         grid
     }
 
@@ -82,10 +91,9 @@ impl SegmentGrid {
         let (x0, y0) = self.cell_of(p - DVec2::splat(r));
         let (x1, y1) = self.cell_of(p + DVec2::splat(r));
         for y in y0..=y1 {
-            for &i in self.cells[y * self.nx + x0..=y * self.nx + x1]
-                .iter()
-                .flatten()
-            {
+            let (first, last) = (y * self.nx + x0, y * self.nx + x1);
+            let row = self.starts[first] as usize..self.starts[last + 1] as usize;
+            for &i in &self.members[row] {
                 let (lo, hi) = self.boxes[i as usize];
                 let d = (lo - p).max(p - hi).max(DVec2::ZERO);
                 // Set without a branch: which boxes are in range is unpredictable.
