@@ -223,6 +223,7 @@ pub struct Span {
 pub struct Coverage<'s> {
     scenario: &'s Scenario,
     tol: Tolerance,
+    /// Every target's segment (occluder `t` is target `t`), then every obstacle edge.
     occluders: Vec<(Segment, Occluder)>,
     /// Bounding boxes of `occluders` as `[min x, min y, max x, max y]`, computed once; each
     /// [`View`] copies those of its occluders so the occlusion filter scans them in a row.
@@ -477,15 +478,13 @@ impl<'s> Coverage<'s> {
             if m & mask == 0 {
                 continue;
             }
-            // One branch per occluder, not four: which of them fail is unpredictable.
+            // One branch per occluder, not five: which of them fail is unpredictable. Target
+            // `t`'s own segment, occluder `t` (targets come first), always reaches here.
             let apart = (b[0] > hi.x) | (b[1] > hi.y) | (b[2] < lo.x) | (b[3] < lo.y);
-            if apart {
+            if apart | (i as usize == t) {
                 continue;
             }
             let (seg, owner) = self.occluders[i as usize];
-            if owner == Occluder::Target(t) {
-                continue;
-            }
             if blocks(p, qa, qb, (target.a, target.b), &seg) {
                 return Err(Failure::Occluded { by: owner });
             }
