@@ -338,15 +338,12 @@ impl CliqueScratch {
         events.sort_unstable();
         active.clear();
         active.extend(arcs.iter().map(|&(lo, len)| lo + len >= TAU));
-        let last_end = events.iter().rposition(|&e| unpack(e).1 == 1).unwrap_or(0);
-        let mut started = events[last_end + 1..].iter().any(|&e| unpack(e).1 == 0);
+        // A clique is complete at an end that directly follows a start (cyclically: the first
+        // event follows the last).
+        let mut after_start = events.last().is_some_and(|&e| unpack(e).1 == 0);
         for (angle, kind, i) in events.iter().map(|&e| unpack(e)) {
-            if kind == 0 {
-                active[i] = true;
-                started = true;
-                continue;
-            }
-            if started {
+            let start = kind == 0;
+            if !start & after_start {
                 // Common arc of the clique around `angle`: as far back as the latest start, as
                 // far forward as the earliest end.
                 // Over every arc, the inactive ones contributing +∞ (selected as bits, without
@@ -366,9 +363,9 @@ impl CliqueScratch {
                     fwd = fwd.min(pick(len - b));
                 }
                 visit(active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
-                started = false;
             }
-            active[i] = false;
+            active[i] = start;
+            after_start = start;
         }
     }
 }
