@@ -95,6 +95,9 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
     let events = ChannelBuilder::new(EVENTS).context(&ctx).build::<Log>();
 
     let mut entities = Vec::new();
+    // Every frame transform, written in time order once all are made (targets and drones
+    // interleaved), so that the file's chunks are ordered by time and players can seek.
+    let mut transforms: Vec<(u64, FrameTransform)> = Vec::new();
     // A target's frame sits at its centre, turned by how far it has turned since t = 0; its
     // outline is drawn in that frame, so that it moves with it.
     let motion_times: Vec<f64> = (0..=(r.duration_s * 10.0).ceil() as usize)
@@ -116,8 +119,9 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
                     DQuat::from_rotation_z(heading - t.pose.to_angle()),
                 )
             });
-            tf.log_with_time(
-                &FrameTransform {
+            transforms.push((
+                nanos(time),
+                FrameTransform {
                     timestamp: stamp(time),
                     parent_frame_id: "world".into(),
                     child_frame_id: t.id.clone(),
@@ -129,8 +133,7 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
                         w: turn.w,
                     }),
                 },
-                nanos(time),
-            );
+            ));
         }
         let (z0, z1) = (t.base, t.top());
         let corners = [
@@ -192,8 +195,9 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
         let drone = format!("d{}", k + 1);
         for x in samples {
             let q = x.rotation;
-            tf.log_with_time(
-                &FrameTransform {
+            transforms.push((
+                nanos(x.t),
+                FrameTransform {
                     timestamp: stamp(x.t),
                     parent_frame_id: "world".into(),
                     child_frame_id: drone.clone(),
@@ -205,9 +209,13 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
                         w: q.w,
                     }),
                 },
-                nanos(x.t),
-            );
+            ));
         }
+    }
+    // Stable: at equal times, targets before drones, each in its own order.
+    transforms.sort_by_key(|&(time, _)| time);
+    for (time, transform) in &transforms {
+        tf.log_with_time(transform, *time);
     }
     for e in &r.events {
         let level = if e.kind == "collision" {

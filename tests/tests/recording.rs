@@ -453,17 +453,21 @@ fn a_watch_of_walkers_is_recorded_with_their_motion_and_coverage() {
     let events: usize = entities["/events"].iter().map(|c| c.num_rows()).sum();
     assert!(events >= 4 + 4 + 4, "{events} events");
 
-    // The MCAP file moves the targets' frames as often.
+    // The MCAP file moves the targets' frames as often, and its transforms come in time order
+    // (targets' and drones' interleaved), so its chunks are ordered for players that seek.
     use foxglove::messages::FrameTransform;
     use foxglove::Decode;
     let bytes = std::fs::read(&mcap).unwrap();
     let mut p1 = 0;
+    let mut last_time = 0;
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
-        if m.channel.topic == "/tf"
-            && FrameTransform::decode(&m.data[..]).unwrap().child_frame_id == "p1"
-        {
-            p1 += 1;
+        if m.channel.topic == "/tf" {
+            assert!(m.log_time >= last_time, "{} after {last_time}", m.log_time);
+            last_time = m.log_time;
+            if FrameTransform::decode(&m.data[..]).unwrap().child_frame_id == "p1" {
+                p1 += 1;
+            }
         }
     }
     assert_eq!(p1, rows);
