@@ -383,6 +383,8 @@ pub struct SimulateArgs {
     /// Seed of the routing search.
     pub seed: u64,
     /// Where to write the routed plan, if anywhere.
+    /// Fly this plan instead of planning (static targets only).
+    pub plan: Option<PathBuf>,
     pub output: Option<PathBuf>,
     /// Where the recording goes.
     pub recording: Option<(Sink, RecordOptions)>,
@@ -447,6 +449,12 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
             args.scenario.display()
         )));
     }
+    if scenario.moving() && args.plan.is_some() {
+        return Err(CliError::input(format!(
+            "--plan: the targets of {} move, so the fleet replans as it goes; no plan file is flown",
+            args.scenario.display()
+        )));
+    }
     if !scenario.moving() && args.replan_s.is_some() {
         return Err(CliError::input(format!(
             "--replan: {} has no tracks; nothing moves, so there is nothing to replan",
@@ -486,13 +494,34 @@ fn fly_routes(
     options: argus_sim::SimOptions,
 ) -> Result<Output, CliError> {
     let started = Instant::now();
-    let (mut plan, ..) = run_planner(
-        scenario,
-        Planner::Auto,
-        &PlanOptions::default(),
-        None,
-        false,
-    )?;
+    // A given plan is checked first: flown all the same if it fails, but then the run fails.
+    let (mut plan, verdict) = match &args.plan {
+        Some(path) => {
+            let plan = read_plan(path, scenario).map_err(CliError::input)?;
+            let v = check(scenario, &plan);
+            let verdict = if v.passed() {
+                format!("{}: passes verify", path.display())
+            } else {
+                format!(
+                    "{}: FAILS verify (argus verify {} {} says why); flown all the same",
+                    path.display(),
+                    args.scenario.display(),
+                    path.display()
+                )
+            };
+            (plan, Some((verdict, v.passed())))
+        }
+        None => {
+            let (plan, ..) = run_planner(
+                scenario,
+                Planner::Auto,
+                &PlanOptions::default(),
+                None,
+                false,
+            )?;
+            (plan, None)
+        }
+    };
     let routing = crate::fleet::route_plan(scenario, &mut plan, fleet, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {
@@ -520,6 +549,9 @@ fn fly_routes(
         ),
         ..Output::default()
     };
+    if let Some((verdict, _)) = &verdict {
+        out.stderr.insert_str(0, &format!("{verdict}\n"));
+    }
     out.stderr
         .push_str(&sim_summary(scenario, &plan, &report, wall));
     if let Some(recording) = &args.recording {
@@ -534,7 +566,8 @@ fn fly_routes(
     finish_sim(args, scenario, &report, Some(&plan), &mut out)?;
     let ok = report.completed
         && report.collisions.is_empty()
-        && report.viewpoints_visited().len() == plan.cameras.len();
+        && report.viewpoints_visited().len() == plan.cameras.len()
+        && verdict.is_none_or(|(_, passed)| passed);
     out.code = if ok { 0 } else { 1 };
     Ok(out)
 }

@@ -106,7 +106,7 @@ enum Command {
     /// drones with the least travel (Hungarian assignment), tracks locally in between, and
     /// reports the fraction of targets covered over time.
     #[command(
-        after_help = "Examples:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  argus simulate datasets/plaza-walk.json --replan 5 --rrd walk.rrd\n  rerun plaza-sim.rrd"
+        after_help = "Examples:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  argus plan datasets/plaza-3d.json --method slice-exact -o best.plan.json\n  argus simulate datasets/plaza-3d.json --plan best.plan.json --drones 3\n  argus simulate datasets/plaza-walk.json --replan 5 --rrd walk.rrd\n  rerun plaza-sim.rrd"
     )]
     Simulate {
         /// Scenario file (argus-scenario/1 JSON).
@@ -130,6 +130,12 @@ enum Command {
         /// Seed of the routing search.
         #[arg(long, default_value_t = 1, value_name = "N")]
         seed: u64,
+        /// Fly this plan (argus-plan/1, e.g. from `argus plan --method slice-exact` or
+        /// `--standoff`) instead of planning with the defaults; its cameras are routed anew for
+        /// this fleet. A plan that fails `argus verify` is flown all the same and makes the exit
+        /// status 1. Not with moving targets.
+        #[arg(long, value_name = "PLAN")]
+        plan: Option<PathBuf>,
         /// Routes: write the plan, with its routes, here too (moving targets have no one plan).
         #[arg(short, long, value_name = "PLAN")]
         output: Option<PathBuf>,
@@ -438,11 +444,13 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             replan,
             speed,
             seed,
+            plan,
             output,
             fail_drone,
             mcap,
             record,
         } => commands::simulate(&commands::SimulateArgs {
+            plan,
             failures: fail_drone,
             mcap,
             scenario,

@@ -368,3 +368,54 @@ fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
     );
     assert_eq!(code, 2, "{err}");
 }
+
+#[test]
+fn simulate_flies_a_given_plan_and_fails_on_one_that_fails_verify() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("plaza-3d.json");
+    // A plan the default simulation would not fly: cameras 2.5 m from the walls.
+    let far = dir.path().join("far.plan.json");
+    let (code, err) = plan(&s, &far, &["--standoff", "2.5"]);
+    assert_eq!(code, 0, "{err}");
+    let cameras = read(&far)["cameras"].as_array().unwrap().len();
+    let fly = |p: &Path| {
+        parts(&argus([
+            "simulate".as_ref(),
+            s.as_os_str(),
+            "--plan".as_ref(),
+            p.as_os_str(),
+            "--drones=3".as_ref(),
+            "--speed=4".as_ref(),
+        ]))
+    };
+    let (code, _, err) = fly(&far);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("far.plan.json: passes verify"), "{err}");
+    assert!(
+        err.contains(&format!("viewpoints visited: {cameras} of {cameras}"))
+            && err.contains("targets captured (checked from the actual poses): 40 of 40"),
+        "{err}"
+    );
+    // Turned away from its targets, a camera makes the plan fail verify: flown, exit 1.
+    let mut turned = read(&far);
+    turned["cameras"][0]["heading_deg"] =
+        serde_json::json!(turned["cameras"][0]["heading_deg"].as_f64().unwrap() + 180.0);
+    let bad = dir.path().join("bad.plan.json");
+    std::fs::write(&bad, turned.to_string()).unwrap();
+    let (code, _, err) = fly(&bad);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("bad.plan.json: FAILS verify"), "{err}");
+    assert!(
+        !err.contains("captured (checked from the actual poses): 40 of 40"),
+        "{err}"
+    );
+    // Moving targets are replanned as they go: no plan file.
+    let (code, _, err) = parts(&argus([
+        "simulate".as_ref(),
+        dataset("plaza-walk.json").as_os_str(),
+        "--plan".as_ref(),
+        far.as_os_str(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--plan: the targets of"), "{err}");
+}
