@@ -72,10 +72,11 @@ pub fn angle_between(u: DVec2, v: DVec2) -> f64 {
 /// test compares them on millions of arguments).
 ///
 /// The planner takes three per target it sees from every candidate location, so it is computed
-/// here without branches on the quadrant and without the rounding-mode switches of the C
-/// library's correctly rounded version, about four times cheaper. The same arithmetic (no fused
-/// operations) on every machine, so results do not depend on the platform's `libm`. Zero,
-/// infinite, NaN and huge arguments are passed to [`f64::atan2`].
+/// here without branches on the quadrant and without the rounding-mode save and restore of
+/// glibc's correctly rounded version (27 against 41 ns a call in a loop of independent calls
+/// on the project's machine). The same arithmetic (no fused operations) on every machine, so
+/// results do not depend on the platform's `libm`. Zero, infinite, NaN and huge arguments are
+/// passed to [`f64::atan2`].
 ///
 /// Method (as FreeBSD's `s_atan.c`): with `lo ≤ hi` the absolute values, `atan(lo / hi)` is
 /// reduced to `|u| ≤ tan(π/8)` by `u = (lo − hi) / (lo + hi)` and an offset of π/4 when
