@@ -259,9 +259,9 @@ fn plan_that_does_not_match_the_scenario_is_refused() {
         err.contains("p.json: cameras[0].covers[0]: \"t9\" is not a target of the scenario"),
         "{err}"
     );
+    // A plan for another scenario: that one error, not one per target id it does not know.
     let mut other = good.clone();
     other["scenario"] = json!("elsewhere");
-    other["cameras"][0]["covers"] = json!(["t1"]);
     write(other);
     let (code, _, err) = run();
     assert_eq!(code, 2);
@@ -269,6 +269,7 @@ fn plan_that_does_not_match_the_scenario_is_refused() {
         err.contains("scenario: is \"elsewhere\", but the scenario given is \"v\""),
         "{err}"
     );
+    assert_eq!(err.lines().count(), 1, "{err}");
     let mut bad_format = good;
     bad_format["format"] = json!("argus-scenario/1");
     write(bad_format);

@@ -521,7 +521,8 @@ fn check_crossings(targets: &[(usize, Target)], p: &mut Problems) {
     }
 }
 
-/// Check a plan against the scenario it claims to be for: names, ids, finite numbers.
+/// Check a plan against the scenario it claims to be for: names, ids, finite numbers. A plan
+/// for another scenario gets that one problem, not one per target id it does not know.
 pub fn check_plan(plan: &Plan, scenario: &Scenario) -> Result<(), Vec<Problem>> {
     let mut p = Problems(Vec::new());
     if plan.scenario != scenario.name {
@@ -532,6 +533,7 @@ pub fn check_plan(plan: &Plan, scenario: &Scenario) -> Result<(), Vec<Problem>> 
                 plan.scenario, scenario.name
             ),
         );
+        return Err(p.0);
     }
     let targets: HashSet<&str> = scenario.targets.iter().map(|t| t.id.as_str()).collect();
     let mut seen = HashSet::new();
