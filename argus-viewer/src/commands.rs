@@ -382,9 +382,9 @@ pub struct SimulateArgs {
     pub speed_mps: Option<f64>,
     /// Seed of the routing search.
     pub seed: u64,
-    /// Where to write the routed plan, if anywhere.
     /// Fly this plan instead of planning (static targets only).
     pub plan: Option<PathBuf>,
+    /// Where to write the routed plan, if anywhere.
     pub output: Option<PathBuf>,
     /// Where the recording goes.
     pub recording: Option<(Sink, RecordOptions)>,
@@ -495,21 +495,11 @@ fn fly_routes(
 ) -> Result<Output, CliError> {
     let started = Instant::now();
     // A given plan is checked first: flown all the same if it fails, but then the run fails.
-    let (mut plan, verdict) = match &args.plan {
+    let (mut plan, passes) = match &args.plan {
         Some(path) => {
             let plan = read_plan(path, scenario).map_err(CliError::input)?;
-            let v = check(scenario, &plan);
-            let verdict = if v.passed() {
-                format!("{}: passes verify", path.display())
-            } else {
-                format!(
-                    "{}: FAILS verify (argus verify {} {} says why); flown all the same",
-                    path.display(),
-                    args.scenario.display(),
-                    path.display()
-                )
-            };
-            (plan, Some((verdict, v.passed())))
+            let passes = check(scenario, &plan).passed();
+            (plan, Some(passes))
         }
         None => {
             let (plan, ..) = run_planner(
@@ -549,8 +539,18 @@ fn fly_routes(
         ),
         ..Output::default()
     };
-    if let Some((verdict, _)) = &verdict {
-        out.stderr.insert_str(0, &format!("{verdict}\n"));
+    if let (Some(path), Some(passes)) = (&args.plan, passes) {
+        let verdict = if passes {
+            format!("{}: passes verify\n", path.display())
+        } else {
+            format!(
+                "{}: FAILS verify (argus verify {} {} says why); flown all the same\n",
+                path.display(),
+                args.scenario.display(),
+                path.display()
+            )
+        };
+        out.stderr.insert_str(0, &verdict);
     }
     out.stderr
         .push_str(&sim_summary(scenario, &plan, &report, wall));
@@ -567,7 +567,7 @@ fn fly_routes(
     let ok = report.completed
         && report.collisions.is_empty()
         && report.viewpoints_visited().len() == plan.cameras.len()
-        && verdict.is_none_or(|(_, passed)| passed);
+        && passes != Some(false);
     out.code = if ok { 0 } else { 1 };
     Ok(out)
 }
