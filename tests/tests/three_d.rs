@@ -20,6 +20,15 @@ fn plan(scenario: &Path, out: &Path, extra: &[&str]) -> (i32, String) {
     (code, err)
 }
 
+/// `argus verify scenario plan`: exit code, stdout, stderr.
+fn verify(scenario: &Path, plan: &Path) -> (i32, String, String) {
+    parts(&argus([
+        "verify".as_ref(),
+        scenario.as_os_str(),
+        plan.as_os_str(),
+    ]))
+}
+
 fn read(p: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
@@ -39,7 +48,7 @@ fn plaza_plans_in_3d_and_verifies() {
         assert_eq!(c["position"].as_array().unwrap().len(), 3, "{c}");
         assert!(c["tilt_deg"].is_f64(), "{c}");
     }
-    let (code, report, _) = parts(&argus(["verify".as_ref(), s.as_os_str(), out.as_os_str()]));
+    let (code, report, _) = verify(&s, &out);
     assert_eq!(code, 0, "{report}");
     assert!(report.contains("PASS: 40 of 40 targets"), "{report}");
 
@@ -48,22 +57,14 @@ fn plaza_plans_in_3d_and_verifies() {
     bad["cameras"][0]["tilt_deg"] = serde_json::json!(30.0);
     let bad_path = dir.path().join("bad.plan.json");
     std::fs::write(&bad_path, bad.to_string()).unwrap();
-    let (code, report, _) = parts(&argus([
-        "verify".as_ref(),
-        s.as_os_str(),
-        bad_path.as_os_str(),
-    ]));
+    let (code, report, _) = verify(&s, &bad_path);
     assert_eq!(code, 1, "{report}");
     assert!(report.contains("angle of view"), "{report}");
 
     // A 2D position in a 3D plan is bad input.
     bad["cameras"][0]["position"] = serde_json::json!([1.0, 2.0]);
     std::fs::write(&bad_path, bad.to_string()).unwrap();
-    let (code, _, err) = parts(&argus([
-        "verify".as_ref(),
-        s.as_os_str(),
-        bad_path.as_os_str(),
-    ]));
+    let (code, _, err) = verify(&s, &bad_path);
     assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("cameras[0].position") && err.contains("[x, y, z]"),
@@ -275,7 +276,7 @@ fn standoff_keeps_cameras_away_from_walls() {
     let standoff = 2.5;
     let (code, err) = plan(&s, &out, &["--standoff", "2.5"]);
     assert_eq!(code, 0, "{err}");
-    let (code, report, _) = parts(&argus(["verify".as_ref(), s.as_os_str(), out.as_os_str()]));
+    let (code, report, _) = verify(&s, &out);
     assert_eq!(code, 0, "{report}");
     // Walls: obstacle edges from the ground up, and targets (people) over their height.
     let walls = scenario.obstacles.iter().flat_map(|o| {
@@ -351,11 +352,7 @@ fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
         count(&g)
     );
     assert!(e["stats"]["lower_bound"].as_u64().unwrap() <= count(&e) as u64);
-    let (code, report, _) = parts(&argus([
-        "verify".as_ref(),
-        s.as_os_str(),
-        exact.as_os_str(),
-    ]));
+    let (code, report, _) = verify(&s, &exact);
     assert_eq!(code, 0, "{report}");
 
     let (code, err) = plan(&s, &exact, &["--method", "slice-exact", "--time-limit=-1"]);
