@@ -383,12 +383,7 @@ impl<'s> Coverage<'s> {
         view.boxes.clear();
         view.boxes
             .extend(view.near.iter().map(|&i| self.boxes[i as usize]));
-        view.masks.clear();
-        view.masks.extend(
-            view.near
-                .iter()
-                .map(|&i| sectors::segment_mask(p, &self.occluders[i as usize].0)),
-        );
+        view.index_sectors(|i| sectors::segment_mask(p, &self.occluders[i as usize].0));
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index
@@ -472,22 +467,23 @@ impl<'s> Coverage<'s> {
         // Two filters that never drop an occluder touching the closed triangle: the sectors
         // of the directions it is seen in, and bounding boxes, compared exactly (min/max of input
         // coordinates).
-        let mask = sectors::triangle_mask(p, qa, qb);
         let (lo, hi) = (p.min(qa).min(qb), p.max(qa).max(qb));
-        for ((&i, b), &m) in view.near.iter().zip(&view.boxes).zip(&view.masks) {
-            if m & mask == 0 {
-                continue;
-            }
+        let mut by = None;
+        view.any_seen_in(sectors::triangle_mask(p, qa, qb), |j| {
+            let (i, b) = (view.near[j] as usize, &view.boxes[j]);
             // One branch per occluder, not five: which of them fail is unpredictable. Target
-            // `t`'s own segment, occluder `t` (targets come first), always reaches here.
+            // `t`'s own segment, occluder `t` (targets come first), may be among them.
             let apart = (b[0] > hi.x) | (b[1] > hi.y) | (b[2] < lo.x) | (b[3] < lo.y);
-            if apart | (i as usize == t) {
-                continue;
+            if apart | (i == t) {
+                return false;
             }
-            let (seg, owner) = self.occluders[i as usize];
-            if blocks(p, qa, qb, (target.a, target.b), &seg) {
-                return Err(Failure::Occluded { by: owner });
-            }
+            let (seg, owner) = self.occluders[i];
+            let blocked = blocks(p, qa, qb, (target.a, target.b), &seg);
+            by = blocked.then_some(owner);
+            blocked
+        });
+        if let Some(by) = by {
+            return Err(Failure::Occluded { by });
         }
         let width = match explained_width {
             Some(w) => w,
