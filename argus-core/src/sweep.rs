@@ -339,33 +339,19 @@ impl CliqueScratch {
         active.clear();
         active.extend(arcs.iter().map(|&(lo, len)| lo + len >= TAU));
         // A clique is complete at an end that directly follows a start (cyclically: the first
-        // event follows the last).
-        let mut after_start = events.last().is_some_and(|&e| unpack(e).1 == 0);
+        // event follows the last, a turn earlier). Its common arc runs from that start, the
+        // latest of its arcs', to this end, the earliest.
+        let last = unpack(events[events.len() - 1]);
+        let (mut after_start, mut previous) = (last.1 == 0, last.0 - TAU);
         for (angle, kind, i) in events.iter().map(|&e| unpack(e)) {
             let start = kind == 0;
             if !start & after_start {
-                // Common arc of the clique around `angle`: as far back as the latest start, as
-                // far forward as the earliest end.
-                // Over every arc, the inactive ones contributing +∞ (selected as bits, without
-                // a branch on which are active).
-                let mut back = f64::INFINITY;
-                let mut fwd = f64::INFINITY;
-                let infinity = f64::INFINITY.to_bits();
-                for (&(lo, len), &a) in arcs.iter().zip(active.iter()) {
-                    let b = if lo <= angle {
-                        angle - lo
-                    } else {
-                        angle + TAU - lo
-                    };
-                    let b = b.min(len);
-                    let pick = |x: f64| f64::from_bits(if a { x.to_bits() } else { infinity });
-                    back = back.min(pick(b));
-                    fwd = fwd.min(pick(len - b));
-                }
-                visit(active, angle + (fwd - back) * 0.5, (fwd + back) * 0.5);
+                let half = (angle - previous) * 0.5;
+                visit(active, angle - half, half);
             }
             active[i] = start;
             after_start = start;
+            previous = angle;
         }
     }
 }
