@@ -49,7 +49,7 @@ use std::fmt;
 
 mod sectors;
 mod view;
-pub use sectors::{pseudo_angle, segment_mask, triangle_mask, SECTORS};
+pub use sectors::{pseudo_angle, segment_mask, segment_sectors, triangle_mask, Sectors, SECTORS};
 pub use view::View;
 
 /// Where a camera is and where it looks.
@@ -383,7 +383,7 @@ impl<'s> Coverage<'s> {
         view.boxes.clear();
         view.boxes
             .extend(view.near.iter().map(|&i| self.boxes[i as usize]));
-        view.index_sectors(|i| sectors::segment_mask(p, &self.occluders[i as usize].0));
+        view.index_sectors(|i| sectors::segment_sectors(p, &self.occluders[i as usize].0));
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index

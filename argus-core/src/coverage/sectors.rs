@@ -53,24 +53,47 @@ fn sector(x: f64) -> usize {
     ((x * PER_UNIT + ROUND).to_bits() as usize) & (SECTORS - 1)
 }
 
-/// The sectors touched by the arc from pseudo-angle `from` counter-clockwise to `to`, widened by
-/// [`MARGIN`], as bits.
-fn arc_mask(from: f64, to: f64) -> u64 {
-    let (first, last) = (sector(from - MARGIN), sector(to + MARGIN));
-    // Bits first..=last, wrapping past the last sector when last < first.
-    let up_to_last = u64::MAX >> (SECTORS - 1 - last);
-    let from_first = u64::MAX << first;
-    if first <= last {
-        up_to_last & from_first
-    } else {
-        up_to_last | from_first
+/// A run of sectors `first..=last`, wrapping past the last sector when `last < first`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sectors {
+    /// The first sector met counter-clockwise.
+    pub first: usize,
+    /// The last.
+    pub last: usize,
+}
+
+impl Sectors {
+    /// Every sector.
+    pub const ALL: Sectors = Sectors {
+        first: 0,
+        last: SECTORS - 1,
+    };
+
+    /// The sectors touched by the arc from pseudo-angle `from` counter-clockwise to `to`,
+    /// widened by [`MARGIN`].
+    fn of_arc(from: f64, to: f64) -> Sectors {
+        Sectors {
+            first: sector(from - MARGIN),
+            last: sector(to + MARGIN),
+        }
+    }
+
+    /// As bits, sector `k` bit `k`.
+    pub fn mask(self) -> u64 {
+        let up_to_last = u64::MAX >> (SECTORS - 1 - self.last);
+        let from_first = u64::MAX << self.first;
+        if self.first <= self.last {
+            up_to_last & from_first
+        } else {
+            up_to_last | from_first
+        }
     }
 }
 
 /// The sectors of the directions in which the triangle `(p, qa, qb)` (counter-clockwise) is
-/// seen from its corner `p`.
+/// seen from its corner `p`, as bits.
 pub fn triangle_mask(p: DVec2, qa: DVec2, qb: DVec2) -> u64 {
-    arc_mask(pseudo_angle(qa - p), pseudo_angle(qb - p))
+    Sectors::of_arc(pseudo_angle(qa - p), pseudo_angle(qb - p)).mask()
 }
 
 /// The sectors of the directions in which segment `s` is seen from `p`: every sector when `s`
@@ -80,21 +103,26 @@ pub fn triangle_mask(p: DVec2, qa: DVec2, qb: DVec2) -> u64 {
 /// direction counter-clockwise to the other's; pseudo-angles keep half-turns (`x + 2` is the
 /// opposite of `x`), so the end point to start from is the one the other follows by less than 2.
 /// Within twice the margin of 2, `p` is on the segment or too near it to tell: every sector.
-pub fn segment_mask(p: DVec2, s: &Segment) -> u64 {
+pub fn segment_sectors(p: DVec2, s: &Segment) -> Sectors {
     let (pa, pb) = (pseudo_angle(s.a - p), pseudo_angle(s.b - p));
     let d = pb - pa;
     let d = d + 4.0 * f64::from(u8::from(d < 0.0));
     // Selections rather than branches, as for the pseudo-angles.
     let forward = d < 2.0;
     let (from, to) = if forward { (pa, pb) } else { (pb, pa) };
-    let mask = arc_mask(from, to);
+    let arc = Sectors::of_arc(from, to);
     // Near 2: through p or too near it to tell; NaN: an end point at p itself.
     let clear = (d - 2.0).abs() > 2.0 * MARGIN;
     if clear {
-        mask
+        arc
     } else {
-        u64::MAX
+        Sectors::ALL
     }
+}
+
+/// [`segment_sectors`] as bits.
+pub fn segment_mask(p: DVec2, s: &Segment) -> u64 {
+    segment_sectors(p, s).mask()
 }
 
 #[cfg(test)]
@@ -122,12 +150,12 @@ mod tests {
         assert_eq!(sector(-0.1), SECTORS - 2);
         assert_eq!(sector(4.1), 2);
         assert_eq!(
-            arc_mask(3.9, 0.01),
+            Sectors::of_arc(3.9, 0.01).mask(),
             1 | 1 << (SECTORS - 2) | 1 << (SECTORS - 1)
         );
-        assert_eq!(arc_mask(0.1, 0.1), 1 << 2);
-        assert_eq!(arc_mask(0.0, 1.99), u64::MAX >> 31);
-        assert_eq!(arc_mask(3.5, 1.49), !(u64::MAX >> 33 << 25));
+        assert_eq!(Sectors::of_arc(0.1, 0.1).mask(), 1 << 2);
+        assert_eq!(Sectors::of_arc(0.0, 1.99).mask(), u64::MAX >> 31);
+        assert_eq!(Sectors::of_arc(3.5, 1.49).mask(), !(u64::MAX >> 33 << 25));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! A [`View`] is built once per camera position and shared by the checks of every target from
 //! there, so the spatial query runs once per position, not once per target.
 
-use super::sectors::SECTORS;
+use super::sectors::{Sectors, SECTORS};
 use glam::DVec2;
 
 /// Occluders near one camera position.
@@ -37,21 +37,31 @@ impl View {
             .map(|&i| i as usize)
     }
 
-    /// Index the near occluders by sector, `mask(i)` the sectors occluder `i` is seen in.
-    pub(super) fn index_sectors(&mut self, mask: impl Fn(u32) -> u64) {
+    /// Index the near occluders by sector, `sectors(i)` those occluder `i` is seen in.
+    ///
+    /// Each row is built as a running XOR over the sectors of toggles at every arc's first
+    /// sector and after its last: no loop over an arc's sectors, no branch on where it lies.
+    pub(super) fn index_sectors(&mut self, sectors: impl Fn(u32) -> Sectors) {
         let View {
             near, by_sector, ..
         } = self;
         by_sector.clear();
-        by_sector.resize(near.len().div_ceil(64) * SECTORS, 0);
-        for (j, &i) in near.iter().enumerate() {
-            let row = &mut by_sector[j / 64 * SECTORS..][..SECTORS];
-            let bit = 1u64 << (j % 64);
-            let mut sectors = mask(i);
-            while sectors != 0 {
-                row[sectors.trailing_zeros() as usize] |= bit;
-                sectors &= sectors - 1;
+        for group in near.chunks(64) {
+            // Sector SECTORS does not exist: toggles after the last sector land there unread.
+            let mut toggles = [0u64; SECTORS + 1];
+            // The arcs that wrap past the last sector are on from sector 0.
+            let mut on = 0;
+            for (k, &i) in group.iter().enumerate() {
+                let Sectors { first, last } = sectors(i);
+                let bit = 1u64 << k;
+                toggles[first] ^= bit;
+                toggles[last + 1] ^= bit;
+                on |= bit & u64::from(first > last).wrapping_neg();
             }
+            by_sector.extend(toggles[..SECTORS].iter().map(|&t| {
+                on ^= t;
+                on
+            }));
         }
     }
 
@@ -73,5 +83,42 @@ impl View {
             }
         }
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn sector_rows_hold_exactly_the_occluders_seen_there() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        for n in [0, 1, 63, 64, 65, 150] {
+            // Runs of every kind: single sectors, wrapping ones, the whole circle.
+            let arcs: Vec<Sectors> = (0..n)
+                .map(|k| match k % 5 {
+                    0 => Sectors::ALL,
+                    _ => Sectors {
+                        first: rng.random_range(0..SECTORS),
+                        last: rng.random_range(0..SECTORS),
+                    },
+                })
+                .collect();
+            let mut view = View {
+                near: (0..n as u32).collect(),
+                ..View::default()
+            };
+            view.index_sectors(|i| arcs[i as usize]);
+            for (j, arc) in arcs.iter().enumerate() {
+                for s in 0..SECTORS {
+                    let indexed = view.by_sector[j / 64 * SECTORS + s] >> (j % 64) & 1 == 1;
+                    assert_eq!(indexed, arc.mask() >> s & 1 == 1, "{arc:?}, sector {s}");
+                }
+                // And the query finds it from each of its sectors, alone.
+                let first = view.any_seen_in(1 << arc.first, |k| k == j);
+                assert!(first, "{arc:?} not found from its first sector");
+            }
+        }
     }
 }
