@@ -10,43 +10,55 @@ use std::hash::{BuildHasherDefault, Hash, Hasher};
 /// Indices of the configurations kept for selection, ascending: of those with identical cover
 /// sets, the one with the least deviation (the earliest on ties).
 ///
-/// The cover sets' hashes are computed in parallel; the serial pass only probes the table.
+/// Identical sets have identical hashes, so the configurations are split by a few bits of their
+/// hash into parts deduplicated apart, in parallel; which are kept does not depend on the split.
 pub(super) fn distinct_cover_sets(configurations: &Swept) -> Vec<usize> {
+    /// How many parts, and where in the hash the part is read: bits the hash table uses
+    /// neither for its buckets (the lowest) nor for its tags (the highest seven).
+    const PARTS: u64 = 16;
+    const PART_SHIFT: u32 = 40;
     let n = configurations.len();
-    let hashes: Vec<u64> = configurations
+    let entries: Vec<(CoverKey<'_>, f64)> = configurations
         .runs
         .par_iter()
         .flat_map_iter(|run| {
             (0..run.len()).map(|k| {
+                let covers = run.covers(k);
                 let mut h = FxHasher::default();
-                run.covers(k).hash(&mut h);
-                h.finish()
+                covers.hash(&mut h);
+                let hash = h.finish();
+                (CoverKey { hash, covers }, run.deviation(k))
             })
         })
         .collect();
-    // Per cover set, the least deviation found and where.
-    let mut best: HashMap<CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
-        HashMap::with_capacity_and_hasher(n / 2, Default::default());
-    let each = configurations
-        .runs
-        .iter()
-        .flat_map(|run| (0..run.len()).map(move |k| (run.covers(k), run.deviation(k))));
-    for (k, ((covers, deviation), &hash)) in each.zip(&hashes).enumerate() {
-        let key = CoverKey { hash, covers };
-        best.entry(key)
-            .and_modify(|kept| {
-                if deviation < kept.0 {
-                    *kept = (deviation, k);
-                }
-            })
-            .or_insert((deviation, k));
-    }
+    let kept: Vec<Vec<usize>> = (0..PARTS)
+        .into_par_iter()
+        .map(|part| {
+            // Per cover set of this part, the least deviation found and where.
+            let mut best: HashMap<&CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
+                HashMap::with_capacity_and_hasher(n / PARTS as usize, Default::default());
+            let mine = entries
+                .iter()
+                .enumerate()
+                .filter(|(_, (key, _))| key.hash >> PART_SHIFT & (PARTS - 1) == part);
+            for (k, (key, deviation)) in mine {
+                best.entry(key)
+                    .and_modify(|kept| {
+                        if *deviation < kept.0 {
+                            *kept = (*deviation, k);
+                        }
+                    })
+                    .or_insert((*deviation, k));
+            }
+            best.into_values().map(|(_, k)| k).collect()
+        })
+        .collect();
     // Ascending without a sort: mark, then read the marks in order.
-    let mut kept = vec![false; n];
-    for &(_, k) in best.values() {
-        kept[k] = true;
+    let mut marks = vec![false; n];
+    for &k in kept.iter().flatten() {
+        marks[k] = true;
     }
-    (0..n).filter(|&k| kept[k]).collect()
+    (0..n).filter(|&k| marks[k]).collect()
 }
 
 /// The configurations of every candidate, in candidate order: the runs the sweep's rayon jobs
