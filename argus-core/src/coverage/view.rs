@@ -99,6 +99,10 @@ mod tests {
             let arcs: Vec<Sectors> = (0..n)
                 .map(|k| match k % 5 {
                     0 => Sectors::ALL,
+                    1 => {
+                        let s = rng.random_range(0..SECTORS);
+                        Sectors { first: s, last: s }
+                    }
                     _ => Sectors {
                         first: rng.random_range(0..SECTORS),
                         last: rng.random_range(0..SECTORS),
@@ -115,9 +119,25 @@ mod tests {
                     let indexed = view.by_sector[j / 64 * SECTORS + s] >> (j % 64) & 1 == 1;
                     assert_eq!(indexed, arc.mask() >> s & 1 == 1, "{arc:?}, sector {s}");
                 }
-                // And the query finds it from each of its sectors, alone.
-                let first = view.any_seen_in(1 << arc.first, |k| k == j);
-                assert!(first, "{arc:?} not found from its first sector");
+                // And the query finds it from the sectors it is seen in, and only from those:
+                // each sector alone, and runs of up to a half-turn, wrapping or not.
+                for s in 0..SECTORS {
+                    let found = view.any_seen_in(1 << s, |k| k == j);
+                    assert_eq!(found, arc.mask() >> s & 1 == 1, "{arc:?} from sector {s}");
+                }
+                for _ in 0..20 {
+                    let first = rng.random_range(0..SECTORS);
+                    let query = Sectors {
+                        first,
+                        last: (first + rng.random_range(0..=SECTORS / 2)) % SECTORS,
+                    };
+                    let found = view.any_seen_in(query.mask(), |k| k == j);
+                    assert_eq!(
+                        found,
+                        arc.mask() & query.mask() != 0,
+                        "{arc:?} from {query:?}"
+                    );
+                }
             }
         }
     }
