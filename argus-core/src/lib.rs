@@ -49,6 +49,8 @@ pub mod verify;
 pub use coverage::{CameraPose, Coverage, Failure, Occluder};
 pub use file::Plan;
 pub use model::{Camera, Obstacle, Scenario, Target};
-pub use planner::{plan, plan_traced, GreedyStep, Method, PlanError, PlanOptions, Trace};
+pub use planner::{
+    plan, plan_traced, plan_with, GreedyStep, Method, PlanError, PlanOptions, Trace,
+};
 pub use tolerance::Tolerance;
 pub use verify::{verify, verify_with, Verification};

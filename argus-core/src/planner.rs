@@ -160,7 +160,7 @@ pub struct Trace {
     /// One entry per chosen camera, in the order chosen.
     pub steps: Vec<GreedyStep>,
     /// The configurations selected from: one per distinct set of covered targets (the one
-    /// with the least deviation), in sweep order.
+    /// with the least deviation), in sweep order. Empty from [`plan_with`] unless asked for.
     pub set_system: Vec<Configuration>,
 }
 
@@ -180,8 +180,28 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
     plan_with(scenario, options, true)
 }
 
-/// [`plan_traced`], the trace's set system made only when `set_system` is set.
-fn plan_with(
+/// [`plan_traced`], the trace's [`Trace::set_system`] made only when `set_system` is set
+/// (otherwise empty): a copy of every distinct configuration, the costliest part of a trace.
+///
+/// ```
+/// use argus_core::{plan_traced, plan_with, Camera, PlanOptions, Scenario, Target};
+/// use glam::DVec2;
+/// let scenario = Scenario {
+///     name: "one".into(),
+///     camera: Camera::new_deg(75.0, 2.0),
+///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::new(0.4, 0.0))],
+///     obstacles: vec![],
+///     fleet: None,
+///     altitudes: Default::default(),
+///     tracks: Vec::new(),
+/// };
+/// let options = PlanOptions::default();
+/// let (plan, trace) = plan_with(&scenario, &options, false).unwrap();
+/// let (full_plan, full) = plan_traced(&scenario, &options).unwrap();
+/// assert_eq!((plan, &trace.steps), (full_plan, &full.steps));
+/// assert!(trace.set_system.is_empty() && !full.set_system.is_empty());
+/// ```
+pub fn plan_with(
     scenario: &Scenario,
     options: &PlanOptions,
     set_system: bool,

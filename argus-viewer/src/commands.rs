@@ -9,7 +9,7 @@ use argus_core::model::{Altitudes, Fleet};
 use argus_core::planner::Selector;
 use argus_core::set_cover::SOLVER;
 use argus_core::{
-    plan_traced, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
+    plan_with, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -230,7 +230,7 @@ fn run_planner(
             },
             ..options.clone()
         };
-        let (plan, trace) = plan_traced(scenario, &options).map_err(CliError::input)?;
+        let (plan, trace) = plan_with(scenario, &options, want_sets).map_err(CliError::input)?;
         let sets = want_sets.then(|| SetSystem::planar(scenario, &trace.set_system));
         Ok((plan, Some(trace), sets))
     }
