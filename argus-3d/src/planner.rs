@@ -192,20 +192,7 @@ fn plan_impl(
     options: &Options,
     with_sets: bool,
 ) -> Result<(Plan, Option<SetSystem>), PlanError> {
-    if !(options.eps_a > 0.0 && options.eps_a.is_finite()) {
-        return Err(PlanError::InvalidOption {
-            option: "eps-a",
-            message: format!("is {}, must be positive", options.eps_a),
-        });
-    }
-    if let Some(r) = options.eps_r {
-        if !(r > 0.0 && r.is_finite()) {
-            return Err(PlanError::InvalidOption {
-                option: "eps-r",
-                message: format!("is {r}, must be positive"),
-            });
-        }
-    }
+    argus_core::planner::check_sampling(options.eps_a, options.eps_r)?;
     if !(options.standoff_m >= 0.0 && options.standoff_m.is_finite()) {
         return Err(PlanError::InvalidOption {
             option: "standoff",
@@ -215,16 +202,8 @@ fn plan_impl(
             ),
         });
     }
-    if let Selector::Exact {
-        time_limit: Some(t),
-    } = options.selector
-    {
-        if !(t >= 0.0 && t.is_finite()) {
-            return Err(PlanError::InvalidOption {
-                option: "time-limit",
-                message: format!("is {t}, must be a non-negative number of seconds"),
-            });
-        }
+    if let Selector::Exact { time_limit } = options.selector {
+        argus_core::planner::check_time_limit(time_limit)?;
     }
     let started = std::time::Instant::now();
     let coverage = Coverage3::new(scenario);

@@ -120,6 +120,49 @@ pub enum PlanError {
     Solver(String),
 }
 
+/// The BCPF sampling steps, as both planners check them: `eps_a` radians and `eps_r` metres,
+/// positive. A failure names the option as the `argus` flag does (`eps-a`, `eps-r`).
+///
+/// ```
+/// use argus_core::planner::check_sampling;
+/// assert!(check_sampling(0.1, None).is_ok());
+/// let err = check_sampling(0.0, None).unwrap_err();
+/// assert_eq!(err.to_string(), "option eps-a: is 0, must be a positive number of radians");
+/// ```
+pub fn check_sampling(eps_a: f64, eps_r: Option<f64>) -> Result<(), PlanError> {
+    if !(eps_a.is_finite() && eps_a > 0.0) {
+        return Err(PlanError::InvalidOption {
+            option: "eps-a",
+            message: format!("is {eps_a}, must be a positive number of radians"),
+        });
+    }
+    match eps_r {
+        Some(r) if !(r.is_finite() && r > 0.0) => Err(PlanError::InvalidOption {
+            option: "eps-r",
+            message: format!("is {r}, must be a positive number of metres"),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// The exact selector's time limit, as both planners check it: seconds, non-negative. A
+/// failure names the option as the `argus` flag does (`time-limit`).
+///
+/// ```
+/// use argus_core::planner::check_time_limit;
+/// assert!(check_time_limit(Some(0.0)).is_ok() && check_time_limit(None).is_ok());
+/// assert!(check_time_limit(Some(-1.0)).is_err());
+/// ```
+pub fn check_time_limit(time_limit: Option<f64>) -> Result<(), PlanError> {
+    match time_limit {
+        Some(t) if !(t.is_finite() && t >= 0.0) => Err(PlanError::InvalidOption {
+            option: "time-limit",
+            message: format!("is {t}, must be a non-negative number of seconds"),
+        }),
+        _ => Ok(()),
+    }
+}
+
 /// Plan the fewest drones that fully cover every coverable target of `scenario`.
 ///
 /// The result is deterministic: the same scenario and options give the same plan whatever the
@@ -207,28 +250,8 @@ pub fn plan_with(
     set_system: bool,
 ) -> Result<(Plan, Trace), PlanError> {
     let started = Instant::now();
-    if !(options.eps_a.is_finite() && options.eps_a > 0.0) {
-        return Err(PlanError::InvalidOption {
-            option: "eps_a",
-            message: format!("is {}, must be a positive number of radians", options.eps_a),
-        });
-    }
-    if let Some(r) = options.eps_r {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(PlanError::InvalidOption {
-                option: "eps_r",
-                message: format!("is {r}, must be a positive number of metres"),
-            });
-        }
-    }
-    if let Some(t) = options.time_limit {
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(PlanError::InvalidOption {
-                option: "time_limit",
-                message: format!("is {t}, must be a non-negative number of seconds"),
-            });
-        }
-    }
+    check_sampling(options.eps_a, options.eps_r)?;
+    check_time_limit(options.time_limit)?;
     if !(options.grid_eps.is_finite() && options.grid_eps > 0.0) {
         return Err(PlanError::InvalidOption {
             option: "eps",

@@ -160,5 +160,5 @@ fn exact_with_no_time_says_so() {
     assert_eq!(verify(&s, &out).0, 0);
     let (code, err) = plan(&s, "exact", &out, &["--time-limit=-1"]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("time_limit"), "{err}");
+    assert!(err.contains("time-limit"), "{err}");
 }

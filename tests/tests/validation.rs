@@ -292,7 +292,7 @@ fn bad_options_are_refused() {
         "--eps-a=0".as_ref(),
     ]));
     assert_eq!(code, 2);
-    assert!(err.contains("eps_a: is 0"), "{err}");
+    assert!(err.contains("eps-a: is 0"), "{err}");
     let (code, _, err) = parts(&argus([
         "plan".as_ref(),
         file.as_os_str(),
