@@ -15,7 +15,7 @@ use std::hash::{BuildHasherDefault, Hash, Hasher};
 pub(super) fn distinct_cover_sets(configurations: &Swept) -> Vec<usize> {
     /// How many parts, and where in the hash the part is read: bits the hash table uses
     /// neither for its buckets (the lowest) nor for its tags (the highest seven).
-    const PARTS: u64 = 16;
+    const PARTS: usize = 16;
     const PART_SHIFT: u32 = 40;
     let n = configurations.len();
     let entries: Vec<(CoverKey<'_>, f64)> = configurations
@@ -31,24 +31,38 @@ pub(super) fn distinct_cover_sets(configurations: &Swept) -> Vec<usize> {
             })
         })
         .collect();
+    // The configurations of each part, ascending, one part after the other (a counting sort).
+    let part_of = |key: &CoverKey<'_>| (key.hash >> PART_SHIFT) as usize & (PARTS - 1);
+    let mut bounds = [0usize; PARTS + 1];
+    for (key, _) in &entries {
+        bounds[part_of(key) + 1] += 1;
+    }
+    for p in 0..PARTS {
+        bounds[p + 1] += bounds[p];
+    }
+    let mut by_part = vec![0u32; n];
+    let mut next = bounds;
+    for (k, (key, _)) in entries.iter().enumerate() {
+        let p = part_of(key);
+        by_part[next[p]] = k as u32;
+        next[p] += 1;
+    }
     let kept: Vec<Vec<usize>> = (0..PARTS)
         .into_par_iter()
         .map(|part| {
+            let mine = &by_part[bounds[part]..bounds[part + 1]];
             // Per cover set of this part, the least deviation found and where.
             let mut best: HashMap<&CoverKey<'_>, (f64, usize), BuildHasherDefault<Prehashed>> =
-                HashMap::with_capacity_and_hasher(n / PARTS as usize, Default::default());
-            let mine = entries
-                .iter()
-                .enumerate()
-                .filter(|(_, (key, _))| key.hash >> PART_SHIFT & (PARTS - 1) == part);
-            for (k, (key, deviation)) in mine {
+                HashMap::with_capacity_and_hasher(mine.len(), Default::default());
+            for &k in mine {
+                let (key, deviation) = &entries[k as usize];
                 best.entry(key)
                     .and_modify(|kept| {
                         if *deviation < kept.0 {
-                            *kept = (*deviation, k);
+                            *kept = (*deviation, k as usize);
                         }
                     })
-                    .or_insert((*deviation, k));
+                    .or_insert((*deviation, k as usize));
             }
             best.into_values().map(|(_, k)| k).collect()
         })
