@@ -308,6 +308,9 @@ pub fn arc_cliques(arcs: &[(f64, f64)], visit: impl FnMut(&[bool], f64, f64)) {
 struct CliqueScratch {
     /// Events packed as [`event`] makes them, so that sorting compares integers.
     events: Vec<u128>,
+    /// The starts, then the ends, each sorted, before they are merged into `events`.
+    starts: Vec<u128>,
+    ends: Vec<u128>,
     active: Vec<bool>,
 }
 
@@ -324,18 +327,51 @@ fn unpack(e: u128) -> (f64, u8, usize) {
 }
 
 impl CliqueScratch {
+    /// The arcs' starts and ends as [`event`]s into `events`, in sweep order.
+    fn sort_events(&mut self, arcs: &[(f64, f64)]) {
+        let CliqueScratch {
+            events,
+            starts,
+            ends,
+            ..
+        } = self;
+        // The keys are distinct, so the sorted order is the only one.
+        starts.clear();
+        starts.extend(arcs.iter().enumerate().map(|(i, &(lo, _))| event(lo, 0, i)));
+        starts.sort_unstable();
+        // The sweep's arcs belong to targets whose directions do not overlap, so their ends
+        // come in the order of their starts, from some point on: taken in that order and
+        // rotated to the least, they are sorted; otherwise (other callers' arcs) sorted anew.
+        ends.clear();
+        ends.extend(starts.iter().map(|&e| {
+            let i = unpack(e).2;
+            event(normalize_pos(arcs[i].0 + arcs[i].1), 1, i)
+        }));
+        let least = (0..ends.len()).min_by_key(|&k| ends[k]).unwrap_or(0);
+        ends.rotate_left(least);
+        if !ends.is_sorted() {
+            ends.sort_unstable();
+        }
+        // Merged without a branch on which list is ahead, past a sentinel at the end of each.
+        starts.push(u128::MAX);
+        ends.push(u128::MAX);
+        events.clear();
+        let (mut a, mut b) = (0, 0);
+        for _ in 0..2 * arcs.len() {
+            let (x, y) = (starts[a], ends[b]);
+            let take_start = x < y;
+            events.push(if take_start { x } else { y });
+            a += usize::from(take_start);
+            b += usize::from(!take_start);
+        }
+    }
+
     fn visit(&mut self, arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)) {
         if arcs.is_empty() {
             return;
         }
-        let CliqueScratch { events, active } = self;
-        events.clear();
-        for (i, &(lo, len)) in arcs.iter().enumerate() {
-            events.push(event(lo, 0, i));
-            events.push(event(normalize_pos(lo + len), 1, i));
-        }
-        // The keys are distinct, so the unstable sort's order is the only one.
-        events.sort_unstable();
+        self.sort_events(arcs);
+        let CliqueScratch { events, active, .. } = self;
         active.clear();
         active.extend(arcs.iter().map(|&(lo, len)| lo + len >= TAU));
         // A clique is complete at an end that directly follows a start (cyclically: the first
@@ -586,6 +622,69 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn events_come_in_sweep_order_whether_or_not_the_arcs_overlap() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut scratch = CliqueScratch::default();
+        let (mut rotated, mut resorted) = (0, 0);
+        for case in 0..20_000 {
+            let n = rng.random_range(1..16);
+            // Half the cases as the sweep makes them: arcs of one length θ − w after disjoint
+            // spans of widths w, so that the ends follow the starts' order; the rest anything,
+            // on a coarse grid half the time so that angles coincide.
+            let arcs: Vec<(f64, f64)> = if case % 2 == 0 {
+                let aov = rng.random_range(0.5..3.0);
+                let mut at = rng.random_range(0.0..TAU);
+                (0..n)
+                    .map(|_| {
+                        let w = rng.random_range(0.0..(TAU / n as f64).min(aov));
+                        let arc = (normalize_pos(at + w - aov * 0.5), aov - w);
+                        at += w + rng.random_range(0.0..TAU / n as f64 - w);
+                        arc
+                    })
+                    .collect()
+            } else {
+                let grid = case % 4 == 1;
+                (0..n)
+                    .map(|_| {
+                        let lo = rng.random_range(0.0..TAU);
+                        let len = rng.random_range(0.0..TAU);
+                        if grid {
+                            ((lo * 4.0).floor() / 4.0, (len * 4.0).floor() / 4.0)
+                        } else {
+                            (lo, len)
+                        }
+                    })
+                    .collect()
+            };
+            let mut all: Vec<u128> = arcs
+                .iter()
+                .enumerate()
+                .flat_map(|(i, &(lo, len))| [event(lo, 0, i), event(normalize_pos(lo + len), 1, i)])
+                .collect();
+            all.sort_unstable();
+            scratch.sort_events(&arcs);
+            assert_eq!(scratch.events, all, "{arcs:?}");
+            // Which way the ends were put in order: rotated, or sorted anew.
+            let mut ends: Vec<u128> = scratch.starts[..n]
+                .iter()
+                .map(|&e| {
+                    let (lo, len) = arcs[unpack(e).2];
+                    event(normalize_pos(lo + len), 1, unpack(e).2)
+                })
+                .collect();
+            let least = (0..n).min_by_key(|&k| ends[k]).unwrap();
+            ends.rotate_left(least);
+            if ends.is_sorted() {
+                rotated += 1;
+            } else {
+                resorted += 1;
+            }
+        }
+        assert!(rotated > 5_000 && resorted > 5_000, "{rotated} {resorted}");
     }
 
     #[test]
