@@ -327,8 +327,9 @@ fn unpack(e: u128) -> (f64, u8, usize) {
 }
 
 impl CliqueScratch {
-    /// The arcs' starts and ends as [`event`]s into `events`, in sweep order.
-    fn sort_events(&mut self, arcs: &[(f64, f64)]) {
+    /// The arcs' starts and ends as [`event`]s into `events`, in sweep order; whether the ends,
+    /// taken in the starts' order, had to be sorted anew.
+    fn sort_events(&mut self, arcs: &[(f64, f64)]) -> bool {
         let CliqueScratch {
             events,
             starts,
@@ -349,7 +350,8 @@ impl CliqueScratch {
         }));
         let least = (0..ends.len()).min_by_key(|&k| ends[k]).unwrap_or(0);
         ends.rotate_left(least);
-        if !ends.is_sorted() {
+        let resorted = !ends.is_sorted();
+        if resorted {
             ends.sort_unstable();
         }
         // Merged without a branch on which list is ahead, past a sentinel at the end of each.
@@ -364,6 +366,7 @@ impl CliqueScratch {
             a += usize::from(take_start);
             b += usize::from(!take_start);
         }
+        resorted
     }
 
     fn visit(&mut self, arcs: &[(f64, f64)], mut visit: impl FnMut(&[bool], f64, f64)) {
@@ -666,23 +669,13 @@ mod tests {
                 .flat_map(|(i, &(lo, len))| [event(lo, 0, i), event(normalize_pos(lo + len), 1, i)])
                 .collect();
             all.sort_unstable();
-            scratch.sort_events(&arcs);
-            assert_eq!(scratch.events, all, "{arcs:?}");
-            // Which way the ends were put in order: rotated, or sorted anew.
-            let mut ends: Vec<u128> = scratch.starts[..n]
-                .iter()
-                .map(|&e| {
-                    let (lo, len) = arcs[unpack(e).2];
-                    event(normalize_pos(lo + len), 1, unpack(e).2)
-                })
-                .collect();
-            let least = (0..n).min_by_key(|&k| ends[k]).unwrap();
-            ends.rotate_left(least);
-            if ends.is_sorted() {
-                rotated += 1;
-            } else {
+            // Both ways of putting the ends in order are taken: rotated, or sorted anew.
+            if scratch.sort_events(&arcs) {
                 resorted += 1;
+            } else {
+                rotated += 1;
             }
+            assert_eq!(scratch.events, all, "{arcs:?}");
         }
         assert!(rotated > 5_000 && resorted > 5_000, "{rotated} {resorted}");
     }
