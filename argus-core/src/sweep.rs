@@ -308,8 +308,9 @@ pub fn arc_cliques(arcs: &[(f64, f64)], visit: impl FnMut(&[bool], f64, f64)) {
 struct CliqueScratch {
     /// Events packed as [`event`] makes them, so that sorting compares integers.
     events: Vec<u128>,
-    /// The starts, then the ends, each sorted, before they are merged into `events`.
+    /// The arcs' starts, sorted, before they are merged into `events`.
     starts: Vec<u128>,
+    /// The arcs' ends, in sweep order, before they are merged into `events`.
     ends: Vec<u128>,
     active: Vec<bool>,
 }
