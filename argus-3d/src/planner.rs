@@ -110,6 +110,7 @@ impl Margin {
             vertical_aov: (camera.vertical_aov - 2.0 * a).max(camera.vertical_aov * 0.5),
             tilt_min: camera.tilt_min + a.min((camera.tilt_max - camera.tilt_min) * 0.5),
             tilt_max: camera.tilt_max - a.min((camera.tilt_max - camera.tilt_min) * 0.5),
+            tolerance: camera.tolerance,
         }
     }
 }
@@ -287,6 +288,7 @@ fn plan_impl(
             optimal,
         },
         routes: Vec::new(),
+        tolerance: None,
     };
     Ok((plan, set_system))
 }

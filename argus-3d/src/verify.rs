@@ -2,6 +2,8 @@
 
 use crate::coverage::{Coverage3, Pose3};
 use argus_core::file::{Plan, PlannedCamera};
+use argus_core::model::PoseTolerance;
+use argus_core::perturb::{perturbed_with, Perturbed};
 use argus_core::{verify_with, Scenario, Verification};
 
 /// The pose of a planned camera, exactly as every 3D checker reads it: a 2D position flies at
@@ -39,4 +41,20 @@ pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
     let coverage = Coverage3::new(scenario);
     let poses: Vec<Pose3> = plan.cameras.iter().map(pose_of).collect();
     verify_with(scenario, plan, |c, t| coverage.check(&poses[c], t))
+}
+
+/// [`argus_core::perturb::perturbed_with`] for a 3D plan and [`Coverage3::check`]: how much
+/// of the scenario the plan still covers when every camera is off its pose by a random error
+/// within `error`.
+pub fn perturbed(
+    scenario: &Scenario,
+    plan: &Plan,
+    error: PoseTolerance,
+    trials: usize,
+    seed: u64,
+) -> Perturbed {
+    let coverage = Coverage3::new(scenario);
+    perturbed_with(scenario, plan, error, trials, seed, |c, t| {
+        coverage.check(&pose_of(c), t).is_ok()
+    })
 }

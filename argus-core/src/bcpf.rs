@@ -10,7 +10,14 @@
 //! * `∠a'xb' ≤ θ` (outside the *AOV arc*, the circle arc over `a'b'` with inscribed angle θ).
 //!
 //! Its boundary is made of circular arcs and straight segments, kept exact as [`Curve`]s; the
-//! candidate generator samples them. The full CPF (occlusion areas removed) is not needed for
+//! candidate generator samples them.
+//!
+//! With a pose tolerance (δ metres, γ radians, [`crate::model::PoseTolerance`]) the field is the
+//! set of positions whose whole δ-disk covers the target with every heading within γ, as
+//! [`crate::Coverage`] decides it: ranges narrowed by δ at both ends, the facing wedge moved δ
+//! inwards (its apex `δ / sin φ` ahead of `M`), and the angle-of-view condition
+//! `∠a'xb' + asin(δ/|x − a'|) + asin(δ/|x − b'|) ≤ θ − 2γ`, whose boundary the AOV arc of
+//! θ − 2γ moved `δ / sin((θ − 2γ)/2)` along the pose meets on the axis and follows closely. The full CPF (occlusion areas removed) is not needed for
 //! BCPF sampling: the coverage predicate rejects occluded candidates.
 
 pub use crate::geometry::Curve;
@@ -32,6 +39,8 @@ pub struct Bcpf {
     r_max: f64,
     aov: f64,
     phi: f64,
+    /// δ: the position tolerance, metres (0: the paper's field).
+    delta: f64,
 }
 
 /// Why a BCPF is empty.
@@ -59,10 +68,12 @@ impl Empty {
 }
 
 impl Bcpf {
-    /// The BCPF of `target`'s feature for `camera`.
+    /// The BCPF of `target`'s feature for `camera`, with the camera's pose tolerance.
     pub fn new(target: &Target, camera: &Camera) -> Self {
         let f = target.feature();
         let u = (f.b - f.a).normalize();
+        let tol = camera.tolerance;
+        let delta = tol.horizontal;
         Bcpf {
             a: f.a,
             b: f.b,
@@ -70,10 +81,31 @@ impl Bcpf {
             n: target.pose,
             u,
             w: f.length(),
-            r_min: camera.r_min,
-            r_max: camera.r_max,
-            aov: camera.aov,
+            r_min: if camera.r_min > 0.0 {
+                camera.r_min + delta
+            } else {
+                0.0
+            },
+            r_max: camera.r_max - delta,
+            aov: camera.aov - 2.0 * tol.heading,
             phi: camera.max_view_angle.min(FRAC_PI_2),
+            delta,
+        }
+    }
+
+    /// Where the facing wedge's rays start: `M`, or with a position tolerance δ the apex of
+    /// the wedge moved δ inwards, `δ / sin φ` ahead of `M`.
+    fn wedge_apex(&self) -> DVec2 {
+        self.m + self.n * (self.delta / self.phi.sin())
+    }
+
+    /// How far beyond the AOV arc the field starts along the pose: `δ / sin(θ/2)`, the distance
+    /// at which the δ-disk's tangents from the axis point meet at the arc.
+    fn aov_setback(&self) -> f64 {
+        if self.delta > 0.0 {
+            self.delta / (self.aov * 0.5).sin()
+        } else {
+            0.0
         }
     }
 
@@ -102,8 +134,11 @@ impl Bcpf {
             return Err(Empty::WiderThanRange);
         }
         let hi = (self.r_max * self.r_max - half * half).sqrt();
+        if self.aov <= 0.0 {
+            return Err(Empty::WiderThanView);
+        }
         let lo_view = if self.aov < PI {
-            half / (self.aov * 0.5).tan()
+            half / (self.aov * 0.5).tan() + self.aov_setback()
         } else {
             0.0
         };
@@ -113,7 +148,11 @@ impl Bcpf {
         if self.r_min > hi {
             return Err(Empty::RangeTooNarrow);
         }
-        Ok((lo_view.max(self.r_min), hi))
+        let lo_facing = self.delta / self.phi.sin();
+        if lo_facing >= hi {
+            return Err(Empty::RangeTooNarrow);
+        }
+        Ok((lo_view.max(self.r_min).max(lo_facing), hi))
     }
 
     /// Whether `x` is in the field, with a relative slack of 1e-9 on each limit so that points
@@ -129,11 +168,13 @@ impl Bcpf {
         {
             return false;
         }
-        let d = x - self.m;
+        let d = x - self.wedge_apex();
         if d.dot(self.n) <= 0.0 || angle_between(self.n, d) > self.phi + ang_slack {
             return false;
         }
-        angle_between(self.a - x, self.b - x) <= self.aov + ang_slack
+        let widen = |q: DVec2| (self.delta / x.distance(q)).min(1.0).asin();
+        angle_between(self.a - x, self.b - x) + widen(self.a) + widen(self.b)
+            <= self.aov + ang_slack
     }
 
     /// The curves that bound the field (and possibly more of each circle than the boundary:
@@ -144,26 +185,28 @@ impl Bcpf {
             curves.extend(self.range_arcs(self.r_max));
         }
         // AOV arc: the circle over a'b' with inscribed angle θ, front side.
-        if self.aov < PI {
+        if self.aov > 0.0 && self.aov < PI {
             let radius = self.w / (2.0 * self.aov.sin());
-            let centre = self.m + self.n * (self.w / (2.0 * self.aov.tan()));
+            let centre = self.m + self.n * (self.w / (2.0 * self.aov.tan()) + self.aov_setback());
             let top = centre + self.n * radius;
             let sweep_abs = 2.0 * (PI - self.aov);
-            let sign = (self.a - centre).perp_dot(top - centre).signum();
+            let a = self.a + self.n * self.aov_setback();
+            let sign = (a - centre).perp_dot(top - centre).signum();
             curves.push(Curve::Arc {
                 centre,
                 radius,
-                start: polar(self.a - centre),
+                start: polar(a - centre),
                 sweep: sign * sweep_abs,
             });
         }
-        // Facing wedge: the two rays from M at ±φ from the pose.
+        // Facing wedge: the two rays from its apex at ±φ from the pose.
         let reach = self.r_max + self.w * 0.5;
+        let apex = self.wedge_apex();
         for s in [1.0, -1.0] {
             let dir = DVec2::from_angle(s * self.phi).rotate(self.n);
             curves.push(Curve::Line {
-                a: self.m,
-                b: self.m + dir * reach,
+                a: apex,
+                b: apex + dir * reach,
             });
         }
         // r_min capsule, front half.

@@ -15,6 +15,35 @@
 //! Range and angle comparisons use the tolerances of [`crate::tolerance`]; every side-of-line
 //! decision (facing, occlusion, inside an obstacle) is exact.
 //!
+//! # With a pose tolerance (paper §8.4)
+//!
+//! When the scenario's camera has a [`PoseTolerance`] of δ metres and γ radians, a
+//! configuration `(P, α)` covers `T` *with tolerance* iff every pose `(P', α')` with
+//! `|P' − P| ≤ δ` and `|α' − α| ≤ γ` covers it by the conditions above. [`Coverage`] then decides
+//! that instead, by the following test, which is **sound** (it never accepts a configuration
+//! that some pose of the set fails) and, but for the occlusion test's ulps-wide margin, exact:
+//!
+//! 1. **clearance**: no occluder comes within δ of `P` (else some `P'` is on it, and a camera
+//!    on an occluder sees nothing); `P` outside every closed obstacle (the disk does not meet
+//!    their edges, so all of it is outside);
+//! 2. **range**: `r_min + δ ≤ |P − q| ≤ r_max − δ` for every `q` of the feature: by the triangle
+//!    inequality the disk's farthest and nearest points are exactly δ farther and nearer;
+//! 3. **facing**: `P` at least δ in front of the target's line and at least δ inside both edges
+//!    of the φ-cone at `M`: a disk lies in a half-plane iff its centre is δ inside it;
+//! 4. **angle of view**: each end `q` of the feature, at distance `r` from `P`, is seen from
+//!    `P'` within `asin(δ / r)` of its direction from `P`, so the feature's span from any `P'`
+//!    lies in its span from `P` widened by `asin(δ / r)` at each end; that widened span must fit
+//!    in the sector `α ± (θ/2 − γ)`, which every `α'` holds. For θ − 2γ ≤ π this is exact: the
+//!    intersection of the sectors seen from every `P'` is the sector with its edges moved δ
+//!    inwards, and a point at angle β from an edge is δ from it iff `r·sin β ≥ δ`;
+//! 5. **occlusion**: the union of the sightline triangles `(P', a', b')` over the disk is the
+//!    convex hull of the disk and the feature: the quadrilateral `(a', b', t_b, t_a)` of the two
+//!    outer tangents (tangent points `t`) plus the disk itself, which clearance keeps free. No
+//!    occluder may meet the quadrilateral (but for `T`'s own line, as above); the tangents are
+//!    taken to a disk a few ulps-widths wider than δ, so that their rounding never narrows it.
+//!
+//! With δ = γ = 0 the test is the exact predicate above, computed as before.
+//!
 //! ```
 //! use argus_core::{Camera, CameraPose, Coverage, Scenario, Target};
 //! use glam::DVec2;
@@ -40,7 +69,7 @@ use crate::geometry::{
     angle_between, normalize_signed, orient, point_segment_distance, polar, winding_number,
     Segment, Side,
 };
-use crate::model::Scenario;
+use crate::model::{PoseTolerance, Scenario};
 use crate::spatial::SegmentGrid;
 use crate::tolerance::Tolerance;
 use glam::DVec2;
@@ -125,6 +154,14 @@ pub enum Failure {
         /// The pose's tilt, radians.
         tilt: f64,
     },
+    /// With a pose tolerance: an occluder is within the horizontal tolerance δ of the camera,
+    /// so some pose of the tolerance disk is on it.
+    Clearance {
+        /// The nearest occluder.
+        by: Occluder,
+        /// Its distance from the camera, metres.
+        distance: f64,
+    },
     /// A sightline is blocked.
     Occluded {
         /// The first occluder found (lowest index, targets before obstacles).
@@ -139,7 +176,7 @@ impl Failure {
     }
 
     /// Short name of the condition: `inside obstacle`, `range`, `facing`, `angle of view`,
-    /// `elevation`, `gimbal`, `occluded`.
+    /// `elevation`, `gimbal`, `occluded`, `clearance`.
     pub fn condition(&self) -> &'static str {
         match self {
             Failure::InsideObstacle { .. } => "inside obstacle",
@@ -149,6 +186,7 @@ impl Failure {
             Failure::Elevation { .. } => "elevation",
             Failure::Tilt { .. } => "gimbal",
             Failure::Occluded { .. } => "occluded",
+            Failure::Clearance { .. } => "clearance",
         }
     }
 }
@@ -159,6 +197,22 @@ impl fmt::Display for DescribedFailure<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = self.1;
         let cam = &s.camera;
+        let name = |by: Occluder| match by {
+            Occluder::Target(i) => format!("target {}", s.targets[i].id),
+            Occluder::Obstacle(i) => format!("obstacle {}", s.obstacles[i].id),
+        };
+        match *self.0 {
+            Failure::Clearance { by, distance } => {
+                return write!(
+                    f,
+                    "clearance: {} is {distance:.3} m away, within the position tolerance ({} m)",
+                    name(by),
+                    cam.tolerance.horizontal
+                )
+            }
+            Failure::Occluded { by } => return write!(f, "occluded by {}", name(by)),
+            _ => {}
+        }
         match *self.0 {
             Failure::InsideObstacle { obstacle } => {
                 write!(f, "inside obstacle {}", s.obstacles[obstacle].id)
@@ -200,11 +254,14 @@ impl fmt::Display for DescribedFailure<'_> {
                 cam.tilt_min.to_degrees(),
                 cam.tilt_max.to_degrees()
             ),
-            Failure::Occluded { by } => match by {
-                Occluder::Target(i) => write!(f, "occluded by target {}", s.targets[i].id),
-                Occluder::Obstacle(i) => write!(f, "occluded by obstacle {}", s.obstacles[i].id),
-            },
+            Failure::Occluded { .. } | Failure::Clearance { .. } => Ok(()),
+        }?;
+        // Range, facing and view limits are met with the disk and headings of the tolerance.
+        let tol = &cam.tolerance;
+        if !tol.is_zero() && !matches!(self.0, Failure::InsideObstacle { .. }) {
+            write!(f, " (from every pose within {tol})")?;
         }
+        Ok(())
     }
 }
 
@@ -232,6 +289,10 @@ pub struct Coverage<'s> {
     closed: Vec<usize>,
     /// Per target, what every check of it reads, computed once.
     prepared: Vec<Prepared>,
+    /// The camera's pose tolerance (zero: the exact predicate alone).
+    pose_tolerance: PoseTolerance,
+    /// The angle of view every heading of the tolerance holds: θ − 2γ.
+    aov: f64,
 }
 
 /// A target's quantities the predicate reads, computed once per scenario.
@@ -247,6 +308,9 @@ struct Prepared {
     pose: DVec2,
     /// The side of `a → b` the target faces.
     front: Side,
+    /// Inward unit normals of the two edges of the φ-cone at the midpoint (the pose itself
+    /// when φ = 90°): the pose tolerance keeps the camera δ inside both.
+    cone: [DVec2; 2],
 }
 
 impl<'s> Coverage<'s> {
@@ -277,11 +341,21 @@ impl<'s> Coverage<'s> {
             .filter(|(_, o)| o.closed && o.points.len() >= 3)
             .map(|(k, _)| k)
             .collect();
+        let phi = scenario
+            .camera
+            .max_view_angle
+            .min(std::f64::consts::FRAC_PI_2);
         let prepared = scenario
             .targets
             .iter()
             .map(|t| {
                 let feature = t.feature();
+                // The edge rays are the pose turned by ±φ; the cone lies clockwise of the one
+                // turned counter-clockwise, and the other way round.
+                let (ccw, cw) = (
+                    DVec2::from_angle(phi).rotate(t.pose),
+                    DVec2::from_angle(-phi).rotate(t.pose),
+                );
                 Prepared {
                     a: t.a,
                     b: t.b,
@@ -294,9 +368,11 @@ impl<'s> Coverage<'s> {
                     } else {
                         Side::Right
                     },
+                    cone: [-ccw.perp(), cw.perp()],
                 }
             })
             .collect();
+        let pose_tolerance = scenario.camera.tolerance;
         Coverage {
             scenario,
             tol: scenario.tolerance(),
@@ -305,7 +381,26 @@ impl<'s> Coverage<'s> {
             grid,
             closed,
             prepared,
+            pose_tolerance,
+            aov: scenario.camera.aov - 2.0 * pose_tolerance.heading,
         }
+    }
+
+    /// The pose tolerance every check allows for (the scenario camera's).
+    pub fn pose_tolerance(&self) -> PoseTolerance {
+        self.pose_tolerance
+    }
+
+    /// The angle of view a configuration may fill: θ less twice the heading tolerance γ.
+    pub fn aov(&self) -> f64 {
+        self.aov
+    }
+
+    /// The radius the occlusion and clearance tests use for the tolerance disk: δ widened by a
+    /// few length tolerances, so that rounding in the tangent points never narrows it.
+    fn disk_radius(&self) -> f64 {
+        let delta = self.pose_tolerance.horizontal;
+        delta + 4.0 * self.tol.length
     }
 
     /// The scenario queried.
@@ -384,6 +479,17 @@ impl<'s> Coverage<'s> {
         view.boxes
             .extend(view.near.iter().map(|&i| self.boxes[i as usize]));
         view.index_sectors(|i| sectors::segment_sectors(p, &self.occluders[i as usize].0));
+        view.crowded = None;
+        if self.pose_tolerance.horizontal > 0.0 {
+            let rho = self.disk_radius();
+            for &i in &view.near {
+                let (seg, owner) = self.occluders[i as usize];
+                let d = point_segment_distance(p, &seg);
+                if d <= rho && view.crowded.is_none_or(|(_, best)| d < best) {
+                    view.crowded = Some((owner, d));
+                }
+            }
+        }
     }
 
     /// The occluder segments whose bounding box comes within `r` of `p`, ascending by index
@@ -412,45 +518,51 @@ impl<'s> Coverage<'s> {
         let cam = &self.scenario.camera;
         let target = &self.prepared[t];
         let (fa, fb) = (target.fa, target.fb);
+        // δ: the disk every condition must hold on (0: the exact predicate alone).
+        let delta = self.pose_tolerance.horizontal;
+        if let Some((by, distance)) = view.crowded {
+            return Err(Failure::Clearance { by, distance });
+        }
 
         let far = p.distance(fa).max(p.distance(fb));
-        if far > cam.r_max + self.tol.length {
+        if far > cam.r_max - delta + self.tol.length {
             return Err(Failure::TooFar { distance: far });
         }
         if cam.r_min > 0.0 {
             let near_d = point_segment_distance(p, &Segment::new(fa, fb));
-            if near_d < cam.r_min - self.tol.length {
+            if near_d < cam.r_min + delta - self.tol.length {
                 return Err(Failure::TooClose { distance: near_d });
             }
         }
 
         let sight = p - target.midpoint;
-        if orient(target.a, target.b, p) != target.front {
-            let angle = if explain {
-                angle_between(target.pose, sight)
-            } else {
-                f64::NAN
-            };
-            return Err(Failure::Facing { angle });
-        }
-        if cam.max_view_angle < std::f64::consts::FRAC_PI_2 {
-            let angle = angle_between(target.pose, sight);
-            if angle > cam.max_view_angle + self.tol.angle {
+        if delta > 0.0 {
+            // The disk in the open half-plane in front, and inside the φ-cone.
+            let clear = delta + self.tol.length;
+            let ahead = (p - target.a).dot(target.pose) > clear;
+            let in_cone = cam.max_view_angle >= std::f64::consts::FRAC_PI_2
+                || target.cone.iter().all(|n| sight.dot(*n) >= clear);
+            if !(ahead && in_cone) {
+                return Err(Failure::Facing {
+                    angle: angle_between(target.pose, sight),
+                });
+            }
+        } else {
+            if orient(target.a, target.b, p) != target.front {
+                let angle = if explain {
+                    angle_between(target.pose, sight)
+                } else {
+                    f64::NAN
+                };
                 return Err(Failure::Facing { angle });
             }
-        }
-
-        // The width needs an arctangent: when only the verdict matters (the sweep), it is
-        // measured after the occlusion test, which rejects more often.
-        let width = || {
-            let width = angle_between(fa - p, fb - p);
-            if width > cam.aov + self.tol.angle {
-                Err(Failure::TooWide { span: width })
-            } else {
-                Ok(width)
+            if cam.max_view_angle < std::f64::consts::FRAC_PI_2 {
+                let angle = angle_between(target.pose, sight);
+                if angle > cam.max_view_angle + self.tol.angle {
+                    return Err(Failure::Facing { angle });
+                }
             }
-        };
-        let explained_width = if explain { Some(width()?) } else { None };
+        }
 
         // Order the triangle counter-clockwise: (p, qa, qb).
         let (qa, qb) = match orient(p, fa, fb) {
@@ -464,6 +576,51 @@ impl<'s> Coverage<'s> {
                 })
             }
         };
+        // The span's widening at each end: the direction of an end point at distance r moves by
+        // at most asin(δ / r) over the disk (and by two angle tolerances more, so that the
+        // permissive comparison of `in_view` cannot undo it).
+        let widen = |q: DVec2| {
+            if delta > 0.0 {
+                (delta / p.distance(q)).min(1.0).asin() + 2.0 * self.tol.angle
+            } else {
+                0.0
+            }
+        };
+        // The width needs an arctangent: when only the verdict matters (the sweep), it is
+        // measured after the occlusion test, which rejects more often.
+        let width = || {
+            let width = angle_between(fa - p, fb - p) + widen(qa) + widen(qb);
+            if width > self.aov + self.tol.angle || (delta > 0.0 && width >= std::f64::consts::PI) {
+                Err(Failure::TooWide { span: width })
+            } else {
+                Ok(width)
+            }
+        };
+        let explained_width = if explain { Some(width()?) } else { None };
+
+        let blocked = if delta > 0.0 {
+            self.occluded_from_disk(view, t, qa, qb, delta)
+        } else {
+            self.occluded(view, t, qa, qb)
+        };
+        if let Some(by) = blocked {
+            return Err(Failure::Occluded { by });
+        }
+        let width = match explained_width {
+            Some(w) => w,
+            None => width()?,
+        };
+        Ok(Span {
+            start: polar(qa - p) - widen(qa),
+            width,
+        })
+    }
+
+    /// The first occluder (in the view's order) with a point in the closed triangle
+    /// `(p, qa, qb)` (counter-clockwise) other than on target `t`'s line.
+    fn occluded(&self, view: &View, t: usize, qa: DVec2, qb: DVec2) -> Option<Occluder> {
+        let p = view.position;
+        let target = &self.prepared[t];
         // Two filters that never drop an occluder touching the closed triangle: the sectors
         // of the directions it is seen in, and bounding boxes, compared exactly (min/max of input
         // coordinates).
@@ -482,23 +639,63 @@ impl<'s> Coverage<'s> {
             by = blocked.then_some(owner);
             blocked
         });
-        if let Some(by) = by {
-            return Err(Failure::Occluded { by });
-        }
-        let width = match explained_width {
-            Some(w) => w,
-            None => width()?,
+        by
+    }
+
+    /// [`Coverage::occluded`] from every point of the disk of radius `delta` around the view's
+    /// position: the first occluder meeting the quadrilateral `(qa, qb, t_b, t_a)` of the outer
+    /// tangents from the feature's ends (the disk itself is the clearance test's).
+    fn occluded_from_disk(
+        &self,
+        view: &View,
+        t: usize,
+        qa: DVec2,
+        qb: DVec2,
+        delta: f64,
+    ) -> Option<Occluder> {
+        let p = view.position;
+        let target = &self.prepared[t];
+        let rho = self.disk_radius().max(delta);
+        // The tangent point from q on the disk, on the side `turn` (−1 clockwise of q's
+        // direction, +1 counter-clockwise): at angle acos(ρ / d) from that direction.
+        let tangent = |q: DVec2, turn: f64| {
+            let d = q - p;
+            let len = d.length();
+            let u = d / len;
+            let c = (rho / len).min(1.0);
+            let s = (1.0 - c * c).sqrt();
+            p + (u * c + u.perp() * (turn * s)) * rho
         };
-        Ok(Span {
-            start: polar(qa - p),
-            width,
-        })
+        let (ta, tb) = (tangent(qa, -1.0), tangent(qb, 1.0));
+        let quad = [qa, qb, tb, ta];
+        let lo = quad.iter().fold(DVec2::INFINITY, |m, &q| m.min(q));
+        let hi = quad.iter().fold(DVec2::NEG_INFINITY, |m, &q| m.max(q));
+        // Seen from p, the quadrilateral spans the directions from t_a to t_b when p is outside
+        // it (behind the chord t_b → t_a), and every direction otherwise.
+        let mask = if orient(tb, ta, p) == Side::Right {
+            sectors::triangle_mask(p, ta, tb)
+        } else {
+            Sectors::ALL.mask()
+        };
+        let mut by = None;
+        view.any_seen_in(mask, |j| {
+            let (i, b) = (view.near[j] as usize, &view.boxes[j]);
+            let apart = (b[0] > hi.x) | (b[1] > hi.y) | (b[2] < lo.x) | (b[3] < lo.y);
+            if apart | (i == t) {
+                return false;
+            }
+            let (seg, owner) = self.occluders[i];
+            let blocked = meets_quad(&quad, &seg) && !along(target.a, target.b, &seg);
+            by = blocked.then_some(owner);
+            blocked
+        });
+        by
     }
 
     /// Whether a feature seen over `span` lies in the sector of a camera with heading `heading`:
     /// the span's centre must be within `(θ − width) / 2` of the heading.
     pub fn in_view(&self, span: Span, heading: f64) -> Result<(), Failure> {
-        let aov = self.scenario.camera.aov;
+        let aov = self.aov;
         if aov >= TAU - self.tol.angle {
             return Ok(());
         }
@@ -519,7 +716,40 @@ fn blocks(p: DVec2, qa: DVec2, qb: DVec2, base: (DVec2, DVec2), s: &Segment) -> 
     meets_region(p, qa, qb, s)
         // An occluder along the target's own line can touch the triangle only on its base
         // (asked last: it is rarely the answer).
-        && !(orient(base.0, base.1, s.a) == Side::On && orient(base.0, base.1, s.b) == Side::On)
+        && !along(base.0, base.1, s)
+}
+
+/// Whether segment `s` lies on the line through `a` and `b`.
+fn along(a: DVec2, b: DVec2, s: &Segment) -> bool {
+    orient(a, b, s.a) == Side::On && orient(a, b, s.b) == Side::On
+}
+
+/// Whether segment `s` has a point in the closed convex quadrilateral `q` (counter-clockwise)
+/// outside its base `q[0] q[1]`: [`meets_region`] for four corners.
+fn meets_quad(q: &[DVec2; 4], s: &Segment) -> bool {
+    let sides: [(Side, Side); 4] = std::array::from_fn(|i| {
+        (
+            orient(q[i], q[(i + 1) % 4], s.a),
+            orient(q[i], q[(i + 1) % 4], s.b),
+        )
+    });
+    if sides.contains(&(Side::Right, Side::Right)) {
+        return false;
+    }
+    // An end point strictly beyond the base's line and inside the other three edges.
+    let inside = |end: fn(&(Side, Side)) -> Side| {
+        end(&sides[0]) == Side::Left && sides[1..].iter().all(|o| end(o) != Side::Right)
+    };
+    if inside(|o| o.0) || inside(|o| o.1) {
+        return true;
+    }
+    // Else across an edge other than the base, at a point off the base's line: the two edges
+    // at the base without their base corner, and the far edge without the corner the edge
+    // after it holds.
+    let reversed = |o: (Side, Side)| (o.0.reversed(), o.1.reversed());
+    meets_side(s, q[2], q[1], reversed(sides[1]))
+        || meets_side(s, q[3], q[0], sides[3])
+        || meets_side(s, q[2], q[3], sides[2])
 }
 
 /// Whether segment `s` has a point in the closed triangle `(p, qa, qb)` (counter-clockwise)

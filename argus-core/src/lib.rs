@@ -14,6 +14,7 @@
 //! * [`cpf`] — the exact Camera Placement Field (occlusion areas cut out, arcs kept as arcs).
 //! * [`set_cover`] — greedy selection with the deviation tie-break, and the exact optimum.
 //! * [`point`] — the point-model baseline ("blips on the radar").
+//! * [`perturb`] — how a plan fares under random positioning error (Monte Carlo).
 //! * [`planner`] — [`plan`], tying it together; [`verify()`] checks a plan.
 //! * [`file`](mod@file) — scenario and plan files; [`generate`] — random scenarios (paper §7.2).
 //!
@@ -38,6 +39,7 @@ pub mod generate;
 pub mod geometry;
 pub mod model;
 mod order;
+pub mod perturb;
 pub mod planner;
 pub mod point;
 pub mod set_cover;

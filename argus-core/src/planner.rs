@@ -3,7 +3,7 @@
 use crate::bcpf::Bcpf;
 use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensive, GridSampling};
 use crate::coverage::{Coverage, Failure};
-use crate::file::{Plan, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
+use crate::file::{Plan, PlanTolerance, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::Scenario;
 use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
@@ -464,6 +464,7 @@ fn select_with(
             optimal,
         },
         routes: Vec::new(),
+        tolerance: PlanTolerance::of(scenario.camera.tolerance),
     };
     // `distinct` is ascending: those configurations in sweep order, made in parallel.
     let set_system = if set_system {
@@ -486,6 +487,16 @@ fn select_with(
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see
 /// it fails a condition (tallied, most frequent first).
 pub fn explain_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t: usize) -> String {
+    let reason = why_uncoverable(coverage, candidates, t);
+    let tol = coverage.pose_tolerance();
+    if tol.is_zero() {
+        reason
+    } else {
+        format!("{reason}; at the pose tolerance of {tol}")
+    }
+}
+
+fn why_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t: usize) -> String {
     let scenario = coverage.scenario();
     let field = Bcpf::new(&scenario.targets[t], &scenario.camera);
     if let Err(empty) = field.axis_interval() {

@@ -119,6 +119,7 @@ pub fn plan(scenario: &Scenario, eps_a: f64) -> Plan {
             ..Default::default()
         },
         routes: Vec::new(),
+        tolerance: None,
     }
 }
 

@@ -170,7 +170,7 @@ impl Found {
         if visible.is_empty() {
             return;
         }
-        let aov = coverage.scenario().camera.aov;
+        let aov = coverage.aov();
         let tol = coverage.tolerance().angle;
         if aov >= TAU - tol {
             let heading = mean_direction(p, visible.iter().map(|v| targets[v.target].midpoint()));

@@ -143,8 +143,9 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
     CameraPose::from_degrees(camera.position.xy(), camera.heading_deg)
 }
 
-/// Check `plan` against `scenario`. Ids in the plan must exist in the scenario
-/// ([`crate::file::check_plan`]).
+/// Check `plan` against `scenario`, with the pose tolerance the plan records (none: the poses
+/// exactly as written), whatever the scenario's camera says. Ids in the plan must exist in the
+/// scenario ([`crate::file::check_plan`]). To check at another tolerance, set the plan's.
 ///
 /// ```
 /// use argus_core::{plan, verify, Camera, PlanOptions, Scenario, Target};
@@ -164,7 +165,8 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 /// assert!(!verify(&s, &p).passed());
 /// ```
 pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
-    let coverage = Coverage::new(scenario);
+    let claimed = scenario.with_tolerance(plan.pose_tolerance());
+    let coverage = Coverage::new(&claimed);
     let poses: Vec<CameraPose> = plan.cameras.iter().map(pose_of).collect();
     verify_with(scenario, plan, |c, t| coverage.check(&poses[c], t))
 }

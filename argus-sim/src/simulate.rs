@@ -514,6 +514,7 @@ fn run(
         uncoverable: Vec::new(),
         stats: Default::default(),
         routes: Vec::new(),
+        tolerance: None,
     };
     let mut airborne: Vec<Option<(DVec3, f64, f64)>> = vec![None; n];
     for step in 0..=steps {

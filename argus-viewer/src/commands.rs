@@ -3,9 +3,10 @@
 use crate::recording::{Options as RecordOptions, Recording, Sink};
 use crate::{CliError, Output};
 use argus_3d::generate::{plaza, PlazaOptions};
+use argus_core::file::PlanTolerance;
 use argus_core::file::{self, read_plan, read_scenario, to_json, write_atomic, SetSystem};
 use argus_core::generate::{generate as generate_scenario, GenerateOptions};
-use argus_core::model::{Altitudes, Fleet};
+use argus_core::model::{Altitudes, Fleet, PoseTolerance};
 use argus_core::planner::Selector;
 use argus_core::set_cover::SOLVER;
 use argus_core::{
@@ -58,6 +59,8 @@ pub struct PlanArgs {
     /// How far a 3D plan's cameras stay from walls, metres ([`argus_3d::Options::standoff_m`]
     /// when `None`).
     pub standoff: Option<f64>,
+    /// The pose tolerance to plan for (overrides the scenario camera's).
+    pub tolerance: Option<PoseTolerance>,
     /// Where to write the plan; standard output when `None`.
     pub output: Option<PathBuf>,
     /// Where to write the set system selected from, if anywhere.
@@ -75,6 +78,9 @@ pub struct PlanArgs {
 /// `argus plan`: plan, write the plan, summarise on stderr.
 pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     let mut scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    if let Some(t) = args.tolerance {
+        scenario.camera.tolerance = t;
+    }
     let slice = args.planner.slices(&scenario);
     if slice && !scenario.is_3d() {
         return Err(CliError::input(format!(
@@ -313,15 +319,62 @@ fn describe(sink: &Sink) -> String {
     }
 }
 
-/// `argus verify`: check every target and every claim; exit 1 when the plan fails.
-pub fn verify(scenario: &Path, plan: &Path) -> Result<Output, CliError> {
+/// `argus verify`: check every target and every claim, at the plan's pose tolerance or
+/// `tolerance`; exit 1 when the plan fails.
+pub fn verify(
+    scenario: &Path,
+    plan: &Path,
+    tolerance: Option<PoseTolerance>,
+) -> Result<Output, CliError> {
     let scenario = read_scenario(scenario).map_err(CliError::input)?;
-    let plan = read_plan(plan, &scenario).map_err(CliError::input)?;
+    let mut plan = read_plan(plan, &scenario).map_err(CliError::input)?;
+    if let Some(t) = tolerance {
+        plan.tolerance = PlanTolerance::of(t);
+    }
     let v = check(&scenario, &plan);
+    let tol = plan.pose_tolerance();
+    let mut stdout = v.report(&scenario, &plan);
+    if !tol.is_zero() {
+        stdout.push_str(&format!(
+            "checked from every pose within {tol} of each camera's\n"
+        ));
+    }
     Ok(Output {
-        stdout: v.report(&scenario, &plan),
+        stdout,
         stderr: String::new(),
         code: if v.passed() { 0 } else { 1 },
+    })
+}
+
+/// `argus perturb`: the plan's coverage under `trials` random pose errors within `error`.
+pub fn perturb(
+    scenario: &Path,
+    plan: &Path,
+    error: PoseTolerance,
+    trials: usize,
+    seed: u64,
+) -> Result<Output, CliError> {
+    if trials == 0 {
+        return Err(CliError::input("--trials 0: at least one trial is needed"));
+    }
+    let scenario = read_scenario(scenario).map_err(CliError::input)?;
+    let plan = read_plan(plan, &scenario).map_err(CliError::input)?;
+    let r = if scenario.is_3d() {
+        argus_3d::verify::perturbed(&scenario, &plan, error, trials, seed)
+    } else {
+        argus_core::perturb::perturbed(&scenario, &plan, error, trials, seed)
+    };
+    Ok(Output {
+        stdout: format!(
+            "{} cameras off by up to {error}, {} trials: {:.1} % of {} targets covered on average, {:.1} % in the worst trial; every target in {} trials\n",
+            plan.cameras.len(),
+            r.trials,
+            r.mean * 100.0,
+            r.targets,
+            r.worst * 100.0,
+            r.complete
+        ),
+        ..Output::default()
     })
 }
 
@@ -384,6 +437,8 @@ pub struct SimulateArgs {
     pub seed: u64,
     /// Fly this plan instead of planning (static targets only).
     pub plan: Option<PathBuf>,
+    /// The pose tolerance to plan for (overrides the scenario camera's).
+    pub tolerance: Option<PoseTolerance>,
     /// Where to write the routed plan, if anywhere.
     pub output: Option<PathBuf>,
     /// Where the recording goes.
@@ -418,7 +473,10 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     positive("--duration", args.duration_s)?;
     positive("--replan", args.replan_s)?;
     positive("--speed", args.speed_mps)?;
-    let scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    let mut scenario = read_scenario(&args.scenario).map_err(CliError::input)?;
+    if let Some(t) = args.tolerance {
+        scenario.camera.tolerance = t;
+    }
     let mut fleet = match &scenario.fleet {
         Some(f) => f.clone(),
         None => Fleet {

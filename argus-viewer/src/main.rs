@@ -2,7 +2,7 @@
 
 use argus_3d::generate::PlazaOptions;
 use argus_core::generate::GenerateOptions;
-use argus_core::model::Altitudes;
+use argus_core::model::{Altitudes, PoseTolerance};
 use argus_core::sweep::HeadingRule;
 use argus_core::{Method, PlanOptions};
 use argus_mtsp::{Distance, Objective, SolveOptions, StopBounds};
@@ -57,6 +57,12 @@ enum Command {
         /// [default: 1].
         #[arg(long, value_name = "M")]
         standoff: Option<f64>,
+        /// Pose tolerance M[,DEG]: every camera must cover its targets from every position
+        /// within M metres (horizontally) of its own and every heading within DEG degrees of its
+        /// own (overrides the scenario's camera.position_tolerance_m and
+        /// heading_tolerance_deg) [default: the scenario's, else 0].
+        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        tolerance: Option<PoseTolerance>,
         /// Grid baseline: grid spacing, metres (the paper uses 10, 5 and 2).
         #[arg(long, default_value_t = 5.0, value_name = "M")]
         eps: f64,
@@ -136,6 +142,9 @@ enum Command {
         /// status 1. Not with moving targets.
         #[arg(long, value_name = "PLAN")]
         plan: Option<PathBuf>,
+        /// Plan for this pose tolerance M[,DEG] (see `argus plan --tolerance`).
+        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        tolerance: Option<PoseTolerance>,
         /// Routes: write the plan, with its routes, here too (moving targets have no one plan).
         #[arg(short, long, value_name = "PLAN")]
         output: Option<PathBuf>,
@@ -172,6 +181,37 @@ enum Command {
         scenario: PathBuf,
         /// Plan file (argus-plan/1 JSON).
         plan: PathBuf,
+        /// Check at this pose tolerance M[,DEG] instead of the one the plan records: every
+        /// claimed cover must hold from every position within M metres and every heading
+        /// within DEG degrees of the camera's [default: the plan's tolerance, else 0].
+        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        tolerance: Option<PoseTolerance>,
+    },
+    /// How a plan fares when the drones miss their poses: every camera moved uniformly within
+    /// a disk and turned uniformly within an angle, every target checked by the exact
+    /// predicate (3D for 3D scenarios), over many trials; prints the mean and worst fraction of
+    /// targets covered.
+    #[command(
+        after_help = "Example:\n  argus plan datasets/paper-large.json --tolerance 1.5,3 -o robust.plan.json\n  argus perturb datasets/paper-large.json robust.plan.json --error 1.5,3 --trials 1000"
+    )]
+    Perturb {
+        /// Scenario file.
+        scenario: PathBuf,
+        /// Plan file (argus-plan/1 JSON).
+        plan: PathBuf,
+        /// The error M[,DEG]: each camera anywhere within M metres horizontally and DEG
+        /// degrees of heading of its planned pose.
+        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        error: PoseTolerance,
+        /// 3D: each camera also up to this many metres above or below its altitude.
+        #[arg(long, default_value_t = 0.0, value_name = "M")]
+        vertical: f64,
+        /// Trials.
+        #[arg(long, default_value_t = 1000, value_name = "N")]
+        trials: usize,
+        /// Seed of the errors.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        seed: u64,
     },
     /// Write a random scenario as in the paper's simulation study (§7.2).
     #[command(after_help = "Example:\n  argus generate --targets 140 --seed 7 -o random-140.json")]
@@ -324,6 +364,11 @@ impl RecordArgs {
     }
 }
 
+fn parse_tolerance(s: &str) -> Result<PoseTolerance, String> {
+    s.parse()
+        .map_err(|e: argus_core::model::ParseToleranceError| e.to_string())
+}
+
 fn parse_heading(s: &str) -> Result<HeadingRule, String> {
     s.parse()
 }
@@ -392,6 +437,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             altitudes,
             preferred_altitude,
             standoff,
+            tolerance,
             eps,
             heading,
             eps_a,
@@ -410,6 +456,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             altitudes,
             preferred_altitude,
             standoff,
+            tolerance,
             options: PlanOptions {
                 method: Method::Bcpf,
                 eps_a,
@@ -436,7 +483,27 @@ fn run(cli: Cli) -> Result<Output, CliError> {
                 "argus view needs --rrd FILE, --spawn or --connect URL",
             )),
         },
-        Command::Verify { scenario, plan } => commands::verify(&scenario, &plan),
+        Command::Verify {
+            scenario,
+            plan,
+            tolerance,
+        } => commands::verify(&scenario, &plan, tolerance),
+        Command::Perturb {
+            scenario,
+            plan,
+            error,
+            vertical,
+            trials,
+            seed,
+        } => {
+            if !(vertical.is_finite() && vertical >= 0.0) {
+                return Err(CliError::input(format!(
+                    "--vertical {vertical}: expected a non-negative number of metres"
+                )));
+            }
+            let error = PoseTolerance { vertical, ..error };
+            commands::perturb(&scenario, &plan, error, trials, seed)
+        }
         Command::Simulate {
             scenario,
             drones,
@@ -445,12 +512,14 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             speed,
             seed,
             plan,
+            tolerance,
             output,
             fail_drone,
             mcap,
             record,
         } => commands::simulate(&commands::SimulateArgs {
             plan,
+            tolerance,
             failures: fail_drone,
             mcap,
             scenario,

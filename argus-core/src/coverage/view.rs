@@ -20,6 +20,9 @@ pub struct View {
     /// of `by_sector[(j / 64) * SECTORS + s]` is set when `near[j]` is seen in sector `s`. The
     /// occluders a target's triangle may meet are the union of its sectors' rows.
     pub(super) by_sector: Vec<u64>,
+    /// With a position tolerance δ: the nearest occluder within δ of the position and its
+    /// distance (every target then fails the clearance test); `None` without a tolerance.
+    pub(super) crowded: Option<(super::Occluder, f64)>,
 }
 
 impl View {

@@ -13,7 +13,9 @@ mod validate;
 mod validate_tracks;
 
 pub use error::{InputError, Problem};
-pub use plan_file::{Plan, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT};
+pub use plan_file::{
+    Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT,
+};
 pub use scenario_file::{
     scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, RandomWalkSpec,
     ScenarioFile, TargetSpec, TrackSpec, VehicleSpec, WaypointSpec, FLEET_OBJECTIVES,

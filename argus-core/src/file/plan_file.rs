@@ -1,5 +1,6 @@
 //! The plan file, `argus-plan/1`: where each drone goes, where it looks, what it covers.
 
+use crate::model::PoseTolerance;
 use serde::{Deserialize, Serialize};
 
 /// The `format` value of plan files.
@@ -26,6 +27,74 @@ pub struct Plan {
     /// routed).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub routes: Vec<Route>,
+    /// The pose tolerance every camera covers its targets with (absent: none, the poses
+    /// exactly as written). `argus verify` checks with it unless told otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<PlanTolerance>,
+}
+
+impl Plan {
+    /// The pose tolerance the plan claims its covers with (zero when it records none).
+    pub fn pose_tolerance(&self) -> PoseTolerance {
+        self.tolerance.map(PoseTolerance::from).unwrap_or_default()
+    }
+}
+
+/// A plan's pose tolerance on disk, as the scenario's camera section spells it.
+///
+/// ```
+/// use argus_core::file::PlanTolerance;
+/// use argus_core::model::PoseTolerance;
+/// let tol = PoseTolerance::planar(1.5, 3f64.to_radians());
+/// let on_disk = PlanTolerance::of(tol).unwrap();
+/// assert_eq!((on_disk.position_m, on_disk.heading_deg), (1.5, 3.0));
+/// assert!(PlanTolerance::of(PoseTolerance::default()).is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanTolerance {
+    /// δ, metres.
+    pub position_m: f64,
+    /// γ, degrees.
+    pub heading_deg: f64,
+    /// 3D: δ_v, metres.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub vertical_m: f64,
+    /// 3D: tilt tolerance, degrees.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub tilt_deg: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+impl PlanTolerance {
+    /// What a plan made with `tol` records: nothing for a zero tolerance.
+    pub fn of(tol: PoseTolerance) -> Option<Self> {
+        (!tol.is_zero()).then(|| PlanTolerance {
+            position_m: tol.horizontal,
+            heading_deg: round_deg(tol.heading.to_degrees()),
+            vertical_m: tol.vertical,
+            tilt_deg: round_deg(tol.tilt.to_degrees()),
+        })
+    }
+}
+
+/// Degrees read back from radians: to 1e-9°, so that 3° comes back as 3, not 2.9999999999999996.
+fn round_deg(deg: f64) -> f64 {
+    (deg * 1e9).round() / 1e9
+}
+
+impl From<PlanTolerance> for PoseTolerance {
+    fn from(t: PlanTolerance) -> Self {
+        PoseTolerance {
+            horizontal: t.position_m,
+            vertical: t.vertical_m,
+            heading: t.heading_deg.to_radians(),
+            tilt: t.tilt_deg.to_radians(),
+        }
+    }
 }
 
 /// One drone's route over the plan's cameras.

@@ -252,6 +252,20 @@ pub struct CameraSpec {
     /// that centre, at which its front still counts as seen; degrees in (0, 90] (default 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_elevation_deg: Option<f64>,
+    /// δ: how far from its planned position a drone may be, horizontally, metres (≥ 0, default
+    /// 0). Plans then cover every target from every position within δ (`argus plan
+    /// --tolerance` overrides it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub position_tolerance_m: Option<f64>,
+    /// 3D: how far above or below its planned altitude a drone may be, metres (≥ 0, default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertical_tolerance_m: Option<f64>,
+    /// γ: how far the heading may be off either way, degrees in [0, 90) (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_tolerance_deg: Option<f64>,
+    /// 3D: how far the gimbal's tilt may be off either way, degrees in [0, 90) (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt_tolerance_deg: Option<f64>,
 }
 
 impl CameraSpec {
@@ -266,6 +280,10 @@ impl CameraSpec {
             tilt_min_deg: None,
             tilt_max_deg: None,
             max_elevation_deg: None,
+            position_tolerance_m: None,
+            vertical_tolerance_m: None,
+            heading_tolerance_deg: None,
+            tilt_tolerance_deg: None,
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use super::{Plan, Problem, ScenarioFile};
 use crate::geometry::segment::segments_meet_other_than_shared_end;
-use crate::model::{Altitudes, Camera, Fleet, Obstacle, Scenario, Target};
+use crate::model::{Altitudes, Camera, Fleet, Obstacle, PoseTolerance, Scenario, Target};
 use glam::DVec2;
 use std::collections::{HashMap, HashSet};
 
@@ -230,6 +230,7 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
         }
     }
 
+    let tolerance = validate_tolerance(c, &mut p);
     let is_3d = f.targets.iter().any(|t| t.height.is_some())
         || f.obstacles.iter().any(|o| o.height.is_some());
     if is_3d {
@@ -262,6 +263,7 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
             tilt_min: gimbal[1],
             tilt_max: gimbal[2],
             max_elevation: gimbal[3],
+            tolerance,
         },
         targets,
         obstacles,
@@ -269,6 +271,36 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
         altitudes,
         tracks,
     })
+}
+
+/// The camera's pose tolerance: lengths non-negative, angles in `[0°, 90°)`.
+fn validate_tolerance(c: &super::CameraSpec, p: &mut Problems) -> PoseTolerance {
+    let mut length = |path: &str, v: Option<f64>| match v {
+        Some(v) if p.finite(path, v) && v < 0.0 => {
+            p.add(path, format!("is {v}, must not be negative"));
+            0.0
+        }
+        Some(v) if v.is_finite() => v,
+        _ => 0.0,
+    };
+    let horizontal = length("camera.position_tolerance_m", c.position_tolerance_m);
+    let vertical = length("camera.vertical_tolerance_m", c.vertical_tolerance_m);
+    let mut angle = |path: &str, v: Option<f64>| match v {
+        Some(v) if p.finite(path, v) && !(0.0..90.0).contains(&v) => {
+            p.add(path, format!("is {v}, expected a value in [0, 90)"));
+            0.0
+        }
+        Some(v) if v.is_finite() => v.to_radians(),
+        _ => 0.0,
+    };
+    let heading = angle("camera.heading_tolerance_deg", c.heading_tolerance_deg);
+    let tilt = angle("camera.tilt_tolerance_deg", c.tilt_tolerance_deg);
+    PoseTolerance {
+        horizontal,
+        vertical,
+        heading,
+        tilt,
+    }
 }
 
 /// The 3D camera fields, in radians: `[vertical_aov, tilt_min, tilt_max, max_elevation]`.

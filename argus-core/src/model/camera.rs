@@ -19,6 +19,9 @@ pub struct Camera {
     /// 3D only: the largest elevation of the camera above (or below) a target's centre, seen
     /// from that centre, at which its front still counts as seen; radians in `(0, π/2]`.
     pub max_elevation: f64,
+    /// How far the drone carrying it may be off its planned pose ([`PoseTolerance`]); zero
+    /// unless the scenario gives `position_tolerance_m` and the like.
+    pub tolerance: PoseTolerance,
 }
 
 impl Camera {
@@ -43,6 +46,7 @@ impl Camera {
             tilt_min: -std::f64::consts::FRAC_PI_2,
             tilt_max: 30f64.to_radians(),
             max_elevation: 60f64.to_radians(),
+            tolerance: PoseTolerance::default(),
         }
     }
 
@@ -60,5 +64,118 @@ impl Camera {
         } else {
             2.0 * (0.75 * (aov * 0.5).tan()).atan()
         }
+    }
+}
+
+/// How far a drone may be from the pose it was sent to (paper §8.4, *positioning tolerance*):
+/// a configuration covers a target *with tolerance* when every pose within these bounds covers
+/// it by the exact predicate ([`crate::Coverage`] built with the tolerance decides that).
+///
+/// All zero (the default) is the paper's model: the pose exactly as planned.
+///
+/// ```
+/// use argus_core::model::PoseTolerance;
+/// let gnss = PoseTolerance::planar(1.5, 3f64.to_radians());
+/// assert!(!gnss.is_zero() && PoseTolerance::default().is_zero());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PoseTolerance {
+    /// δ: the horizontal radius within which the camera may be, metres.
+    pub horizontal: f64,
+    /// 3D: the camera may be this much higher or lower, metres (δ_v).
+    pub vertical: f64,
+    /// γ: the heading may be off by this much either way, radians.
+    pub heading: f64,
+    /// 3D: the gimbal's tilt may be off by this much either way, radians.
+    pub tilt: f64,
+}
+
+impl PoseTolerance {
+    /// A 2D tolerance: `horizontal` metres, `heading` radians, nothing vertical.
+    pub fn planar(horizontal: f64, heading: f64) -> Self {
+        PoseTolerance {
+            horizontal,
+            heading,
+            ..Self::default()
+        }
+    }
+
+    /// Whether every bound is zero: poses exactly as planned.
+    pub fn is_zero(&self) -> bool {
+        self.horizontal == 0.0 && self.vertical == 0.0 && self.heading == 0.0 && self.tilt == 0.0
+    }
+}
+
+/// `1.5 m, 3°` (and `, vertical 0.5 m, tilt 2°` when those are set): degrees to a millionth.
+///
+/// ```
+/// use argus_core::model::PoseTolerance;
+/// let t = PoseTolerance::planar(1.5, 3f64.to_radians());
+/// assert_eq!(t.to_string(), "1.5 m, 3°");
+/// ```
+impl std::fmt::Display for PoseTolerance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let deg = |rad: f64| (rad.to_degrees() * 1e6).round() / 1e6;
+        write!(f, "{} m, {}°", self.horizontal, deg(self.heading))?;
+        if self.vertical != 0.0 || self.tilt != 0.0 {
+            write!(
+                f,
+                ", vertical {} m, tilt {}°",
+                self.vertical,
+                deg(self.tilt)
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Why a pose tolerance given as text (`M[,DEG]`) is refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParseToleranceError(String);
+
+impl std::str::FromStr for PoseTolerance {
+    type Err = ParseToleranceError;
+
+    /// `M` or `M,DEG`: the horizontal position tolerance in metres (≥ 0) and the heading
+    /// tolerance in degrees (in [0, 90), default 0), as `argus plan --tolerance` takes them.
+    ///
+    /// ```
+    /// use argus_core::model::PoseTolerance;
+    /// let t: PoseTolerance = "1.5,3".parse().unwrap();
+    /// assert_eq!((t.horizontal, t.heading), (1.5, 3f64.to_radians()));
+    /// assert_eq!("0.1".parse::<PoseTolerance>().unwrap().heading, 0.0);
+    /// assert!("-1".parse::<PoseTolerance>().is_err());
+    /// assert!("1,x".parse::<PoseTolerance>().is_err());
+    /// assert!("NaN".parse::<PoseTolerance>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let mut parts = s.split(',');
+        let number = |part: Option<&str>, what: &str| -> Result<Option<f64>, ParseToleranceError> {
+            let Some(text) = part else { return Ok(None) };
+            let v: f64 = text
+                .trim()
+                .parse()
+                .map_err(|_| ParseToleranceError(format!("{what} \"{text}\" is not a number")))?;
+            if !v.is_finite() || v < 0.0 {
+                return Err(ParseToleranceError(format!(
+                    "{what} is {v}, must be a finite number, not negative"
+                )));
+            }
+            Ok(Some(v))
+        };
+        let horizontal = number(parts.next(), "the position tolerance (metres)")?.unwrap_or(0.0);
+        let heading = number(parts.next(), "the heading tolerance (degrees)")?.unwrap_or(0.0);
+        if heading >= 90.0 {
+            return Err(ParseToleranceError(format!(
+                "the heading tolerance is {heading}°, must be below 90°"
+            )));
+        }
+        if parts.next().is_some() {
+            return Err(ParseToleranceError(format!(
+                "\"{s}\": expected M or M,DEG (metres, degrees)"
+            )));
+        }
+        Ok(PoseTolerance::planar(horizontal, heading.to_radians()))
     }
 }

@@ -11,7 +11,7 @@ mod scenario;
 mod target;
 mod track;
 
-pub use camera::Camera;
+pub use camera::{Camera, ParseToleranceError, PoseTolerance};
 pub use obstacle::Obstacle;
 pub(crate) use scenario::bounds;
 pub use scenario::{Altitudes, Fleet, Scenario};

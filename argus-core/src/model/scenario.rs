@@ -1,4 +1,4 @@
-use super::{Camera, Obstacle, Target};
+use super::{Camera, Obstacle, PoseTolerance, Target};
 use crate::tolerance::Tolerance;
 use glam::DVec2;
 
@@ -128,6 +128,29 @@ impl Scenario {
 
     fn target_points(&self) -> impl Iterator<Item = DVec2> + '_ {
         self.targets.iter().flat_map(|t| [t.a, t.b])
+    }
+
+    /// The same scenario with the camera's pose tolerance set to `tolerance`.
+    ///
+    /// ```
+    /// use argus_core::model::PoseTolerance;
+    /// use argus_core::{Camera, Scenario};
+    /// let s = Scenario {
+    ///     name: "empty".into(),
+    ///     camera: Camera::new_deg(90.0, 10.0),
+    ///     targets: vec![],
+    ///     obstacles: vec![],
+    ///     fleet: None,
+    ///     altitudes: Default::default(),
+    ///     tracks: Vec::new(),
+    /// };
+    /// let gnss = s.with_tolerance(PoseTolerance::planar(1.5, 0.0));
+    /// assert_eq!(gnss.camera.tolerance.horizontal, 1.5);
+    /// ```
+    pub fn with_tolerance(&self, tolerance: PoseTolerance) -> Scenario {
+        let mut s = self.clone();
+        s.camera.tolerance = tolerance;
+        s
     }
 
     /// The tolerances for this scenario (see [`crate::tolerance`]).
