@@ -18,6 +18,31 @@
 //!    obstacle wall. This is decided with parry3d's GJK intersection test between the pyramid
 //!    (a support map) and the two triangles of each wall, not by sampling.
 //!
+//! # With a pose tolerance
+//!
+//! When the camera has a [`PoseTolerance`] (δ horizontally, δ_v vertically, γ of pan, τ of
+//! tilt), the predicate decides cover from *every* pose of the set: positions in the vertical
+//! cylinder of radius δ and half-height δ_v around `P`, pans within γ, tilts within τ. The test
+//! is sound (never accepts a pose some member of the set fails):
+//!
+//! 1. **clearance**: no wall comes within δ horizontally of `P` over the cylinder's height, and
+//!    its lowest point is not inside a closed obstacle (so none of it is);
+//! 2. **gimbal**: the tilt at least τ inside both limits;
+//! 3. **range**: for each corner, `√((d_h + δ)² + (|d_z| + δ_v)²) ≤ r_max` (the cylinder's
+//!    farthest point from it, exactly), and the nearest point of the feature at least
+//!    `r_min + √(δ² + δ_v²)` away;
+//! 4. **facing**: the disk in front of the footprint and inside the φ-cone, as in 2D;
+//! 5. **elevation**: `atan2(|d_z| + δ_v, d_h − δ)` from the feature's centre, the largest over
+//!    the cylinder;
+//! 6. **frame**: a corner at distance `r` is seen from any point of the cylinder within
+//!    `asin(√(δ² + δ_v²) / r)` of its direction from `P`, and any pan and tilt of the set turns
+//!    the camera frame by at most `γ + τ`; so each corner's direction must be at least that
+//!    angle inside each of the frustum's four side planes (its angular distance to a plane
+//!    through the centre is `asin(u · n)`);
+//! 7. **occlusion**: the union of the pyramids from the cylinder is the convex hull of the
+//!    cylinder and the feature, decided against every wall by GJK with that hull as the support
+//!    map.
+//!
 //! Tolerances: ranges and angles as in 2D ([`argus_core::tolerance`]); the pyramid's base is
 //! moved [`CONTACT_REL`] × scene scale towards `P`, so a wall that touches `R` itself — a
 //! neighbour sharing an edge, the facade a poster hangs on — does not count as blocking, as in
@@ -49,6 +74,7 @@
 
 use crate::scene::{Rect, Scene};
 use argus_core::geometry::{angle_between, orient, Side};
+use argus_core::model::PoseTolerance;
 use argus_core::spatial::SegmentGrid;
 use argus_core::{Failure, Occluder, Scenario, Tolerance};
 use glam::{DVec2, DVec3};
@@ -109,6 +135,8 @@ pub struct Coverage3<'s> {
     grid: SegmentGrid,
     tol: Tolerance,
     contact: f64,
+    /// The camera's pose tolerance (zero: poses exactly as given).
+    pose_tolerance: PoseTolerance,
 }
 
 impl<'s> Coverage3<'s> {
@@ -124,7 +152,45 @@ impl<'s> Coverage3<'s> {
             grid,
             tol,
             contact,
+            pose_tolerance: scenario.camera.tolerance,
         }
+    }
+
+    /// The pose tolerance every check allows for (the scenario camera's).
+    pub fn pose_tolerance(&self) -> PoseTolerance {
+        self.pose_tolerance
+    }
+
+    /// How far a point of the tolerance cylinder can be from its centre: `√(δ² + δ_v²)`.
+    pub fn reach(&self) -> f64 {
+        self.pose_tolerance
+            .horizontal
+            .hypot(self.pose_tolerance.vertical)
+    }
+
+    /// With a pose tolerance: the nearest wall within δ horizontally of `p` over the
+    /// cylinder's height, and its horizontal distance.
+    fn crowded(&self, p: DVec3) -> Option<(Occluder, f64)> {
+        let PoseTolerance {
+            horizontal: delta,
+            vertical,
+            ..
+        } = self.pose_tolerance;
+        if delta == 0.0 && vertical == 0.0 {
+            return None;
+        }
+        let rho = delta + 4.0 * self.tol.length;
+        let mut near = Vec::new();
+        self.grid.near(p.truncate(), rho, &mut near);
+        near.into_iter()
+            .filter_map(|w| {
+                let wall = &self.scene.walls[w as usize];
+                let r = &wall.rect;
+                let beside = r.z0 <= p.z + vertical && r.z1 >= p.z - vertical;
+                let d = argus_core::geometry::point_segment_distance(p.truncate(), &r.footprint());
+                (beside && d <= rho).then_some((wall.by, d))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
     }
 
     /// The shapes.
@@ -145,8 +211,12 @@ impl<'s> Coverage3<'s> {
     /// Whether the camera at `pose` fully covers target `t`; the first failing condition
     /// otherwise, in the order of the module documentation.
     pub fn check(&self, pose: &Pose3, t: usize) -> Result<(), Failure> {
-        if let Some(obstacle) = self.scene.inside_obstacle(pose.position) {
+        let lowest = pose.position - DVec3::Z * self.pose_tolerance.vertical;
+        if let Some(obstacle) = self.scene.inside_obstacle(lowest) {
             return Err(Failure::InsideObstacle { obstacle });
+        }
+        if let Some((by, distance)) = self.crowded(pose.position) {
+            return Err(Failure::Clearance { by, distance });
         }
         self.gimbal(pose.tilt)?;
         self.placement(pose.position, t)?;
@@ -167,7 +237,8 @@ impl<'s> Coverage3<'s> {
     /// Condition 2: the tilt within the gimbal's limits.
     pub fn gimbal(&self, tilt: f64) -> Result<(), Failure> {
         let cam = &self.scenario().camera;
-        if tilt < cam.tilt_min - self.tol.angle || tilt > cam.tilt_max + self.tol.angle {
+        let slack = self.tol.angle - self.pose_tolerance.tilt;
+        if tilt < cam.tilt_min - slack || tilt > cam.tilt_max + slack {
             return Err(Failure::Tilt { tilt });
         }
         Ok(())
@@ -178,34 +249,60 @@ impl<'s> Coverage3<'s> {
         let cam = &self.scenario().camera;
         let target = &self.scenario().targets[t];
         let r = &self.scene.features[t];
+        let PoseTolerance {
+            horizontal: delta,
+            vertical,
+            ..
+        } = self.pose_tolerance;
+        // The farthest point of the cylinder from a corner: δ farther horizontally and δ_v
+        // vertically.
         let far = r
             .corners()
             .iter()
-            .map(|c| c.distance(p))
+            .map(|c| {
+                let d = *c - p;
+                (d.truncate().length() + delta).hypot(d.z.abs() + vertical)
+            })
             .fold(0.0, f64::max);
         if far > cam.r_max + self.tol.length {
             return Err(Failure::TooFar { distance: far });
         }
-        let near = r.nearest(p).distance(p);
+        let near = r.nearest(p).distance(p) - self.reach();
         if near < cam.r_min - self.tol.length {
             return Err(Failure::TooClose { distance: near });
         }
         let flat = p.truncate() - target.midpoint();
         let angle = angle_between(target.pose, flat);
-        let front = if target.faces_left() {
-            Side::Left
+        let facing = if delta > 0.0 {
+            // The disk in front of the footprint's line and inside the φ-cone (as in 2D).
+            let clear = delta + self.tol.length;
+            let phi = cam.max_view_angle.min(std::f64::consts::FRAC_PI_2);
+            let (ccw, cw) = (
+                DVec2::from_angle(phi).rotate(target.pose),
+                DVec2::from_angle(-phi).rotate(target.pose),
+            );
+            (p.truncate() - target.a).dot(target.pose) > clear
+                && (phi >= std::f64::consts::FRAC_PI_2
+                    || (flat.dot(-ccw.perp()) >= clear && flat.dot(cw.perp()) >= clear))
         } else {
-            Side::Right
+            let front = if target.faces_left() {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            orient(target.a, target.b, p.truncate()) == front
+                && angle <= cam.max_view_angle + self.tol.angle
         };
-        if orient(target.a, target.b, p.truncate()) != front
-            || angle > cam.max_view_angle + self.tol.angle
-        {
+        if !facing {
             return Err(Failure::Facing { angle });
         }
         let c = r.centre();
-        let elevation = (p.z - c.z).atan2(flat.length());
-        if elevation.abs() > cam.max_elevation + self.tol.angle {
-            return Err(Failure::Elevation { angle: elevation });
+        let dz = p.z - c.z;
+        let elevation = (dz.abs() + vertical).atan2(flat.length() - delta);
+        if elevation > cam.max_elevation + self.tol.angle {
+            return Err(Failure::Elevation {
+                angle: elevation.copysign(dz),
+            });
         }
         Ok(())
     }
@@ -222,9 +319,17 @@ impl<'s> Coverage3<'s> {
     /// How far (radians) the rectangle sticks out of the frustum: the largest of
     /// `atan(|y|/x) − θ_h/2` and `atan(|z|/x) − θ_v/2` over its corners in camera coordinates
     /// (`π` for a corner behind the camera); zero or negative when it is inside.
+    ///
+    /// With a pose tolerance, the excess is over the margin every corner needs: how far inside
+    /// each side plane it must be less how far it is (`asin(u · n)` for the plane's inward
+    /// normal `n`), the margin `asin(√(δ² + δ_v²) / r) + γ + τ` for a corner at distance `r`.
     pub fn frame_excess(&self, pose: &Pose3, r: &Rect) -> f64 {
         let cam = &self.scenario().camera;
         let (f, rt, up) = pose.frame();
+        let tol = self.pose_tolerance;
+        let tolerant = !tol.is_zero();
+        let (sh, ch) = (cam.aov * 0.5).sin_cos();
+        let (sv, cv) = (cam.vertical_aov * 0.5).sin_cos();
         r.corners()
             .iter()
             .map(|c| {
@@ -232,6 +337,16 @@ impl<'s> Coverage3<'s> {
                 let x = d.dot(f);
                 if x <= 0.0 {
                     return std::f64::consts::PI;
+                }
+                if tolerant {
+                    let len = d.length();
+                    let (x, y, z) = (x / len, d.dot(rt).abs() / len, d.dot(up).abs() / len);
+                    let inside = (x * sh - y * ch).min(x * sv - z * cv);
+                    let margin = (self.reach() / len).min(1.0).asin()
+                        + tol.heading
+                        + tol.tilt
+                        + 2.0 * self.tol.angle;
+                    return margin - inside.clamp(-1.0, 1.0).asin();
                 }
                 let h = d.dot(rt).abs().atan2(x) - cam.aov * 0.5;
                 let v = d.dot(up).abs().atan2(x) - cam.vertical_aov * 0.5;
@@ -252,11 +367,28 @@ impl<'s> Coverage3<'s> {
                 c
             }
         });
-        let pyramid = Pyramid([p, corners[0], corners[1], corners[2], corners[3]]);
+        let PoseTolerance {
+            horizontal: delta,
+            vertical,
+            ..
+        } = self.pose_tolerance;
+        // With a pose tolerance the apex is the tolerance cylinder, a little wider so that
+        // rounding never narrows it.
+        let slack = 4.0 * self.tol.length;
+        let cylinder = (delta > 0.0 || vertical > 0.0).then_some((delta + slack, vertical + slack));
+        let pyramid = Pyramid {
+            apex: p,
+            cylinder,
+            base: corners,
+        };
+        let (radius, half) = cylinder.unwrap_or((0.0, 0.0));
+        let spread = DVec3::new(radius, radius, half);
         let (lo, hi) = corners
             .iter()
-            .fold((p, p), |(lo, hi), c| (lo.min(*c), hi.max(*c)));
-        let reach = corners.iter().map(|c| c.distance(p)).fold(0.0, f64::max);
+            .fold((p - spread, p + spread), |(lo, hi), c| {
+                (lo.min(*c), hi.max(*c))
+            });
+        let reach = corners.iter().map(|c| c.distance(p)).fold(0.0, f64::max) + radius;
         let mut near = Vec::new();
         self.grid
             .near(p.truncate(), reach + self.tol.length, &mut near);
@@ -301,14 +433,25 @@ impl<'s> Coverage3<'s> {
     }
 }
 
-/// The convex hull of an apex and a base, as a support map for GJK.
-struct Pyramid([DVec3; 5]);
+/// The convex hull of an apex — a point, or with a pose tolerance the vertical cylinder of
+/// `(radius, half-height)` around it — and a base, as a support map for GJK.
+struct Pyramid {
+    apex: DVec3,
+    cylinder: Option<(f64, f64)>,
+    base: [DVec3; 4],
+}
 
 impl SupportMap for Pyramid {
     fn local_support_point(&self, dir: DVec3) -> DVec3 {
-        let mut best = self.0[0];
+        let mut best = match self.cylinder {
+            None => self.apex,
+            Some((radius, half)) => {
+                let flat = dir.truncate().normalize_or_zero() * radius;
+                self.apex + DVec3::new(flat.x, flat.y, half.copysign(dir.z))
+            }
+        };
         let mut best_dot = best.dot(dir);
-        for &q in &self.0[1..] {
+        for &q in &self.base {
             let d = q.dot(dir);
             if d > best_dot {
                 best = q;

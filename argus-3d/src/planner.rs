@@ -9,7 +9,9 @@ use crate::slice::ranges;
 use crate::sweep::{sweep, Configuration3};
 use argus_core::bcpf::Bcpf;
 use argus_core::candidates::BcpfSampling;
-use argus_core::file::{Plan, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT};
+use argus_core::file::{
+    Plan, PlanTolerance, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT,
+};
 use argus_core::geometry::{normalize_signed, point_segment_distance, Segment};
 use argus_core::planner::{failure_key, tally, Selector};
 use argus_core::set_cover::{greedy, CandidateSet};
@@ -288,7 +290,7 @@ fn plan_impl(
             optimal,
         },
         routes: Vec::new(),
-        tolerance: None,
+        tolerance: PlanTolerance::of(scenario.camera.tolerance),
     };
     Ok((plan, set_system))
 }

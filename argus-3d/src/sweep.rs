@@ -114,42 +114,54 @@ pub fn sweep(coverage: &Coverage3<'_>, view: &Camera, p: DVec3) -> Vec<Configura
 fn visible(coverage: &Coverage3<'_>, cam: &Camera, p: DVec3, t: usize) -> Option<Visible> {
     let r = &coverage.scene().features[t];
     let (da, db) = (r.a - p.truncate(), r.b - p.truncate());
+    // With a pose tolerance, each end's direction moves by up to asin(reach / distance) over
+    // the cylinder and the camera turns by up to γ (pan) and τ (tilt): the spans are widened
+    // by as much, so that the pose chosen holds the targets from all of the set.
+    let tol = coverage.pose_tolerance();
+    let reach = coverage.reach();
+    let widen = |d: f64| (reach / d).min(1.0).asin();
+    let (wa, wb) = (widen(da.length()), widen(db.length()));
     let width = da.angle_to(db).abs();
-    if width > cam.aov {
+    let (ws, we) = if da.perp_dot(db) >= 0.0 {
+        (wa + tol.heading, wb + tol.heading)
+    } else {
+        (wb + tol.heading, wa + tol.heading)
+    };
+    let widened = width + ws + we;
+    if widened > cam.aov {
         return None;
     }
     let start = if da.perp_dot(db) >= 0.0 {
         polar(da)
     } else {
         polar(db)
-    };
+    } - ws;
     let (lo, hi) = r
         .corners()
         .iter()
         .map(|c| {
             let d = *c - p;
-            d.z.atan2(d.truncate().length())
+            let e = d.z.atan2(d.truncate().length());
+            let w = widen(d.length()) + tol.tilt;
+            (e - w, e + w)
         })
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), e| {
-            (l.min(e), h.max(e))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (el, eh)| {
+            (l.min(el), h.max(eh))
         });
     let tilt = (
-        (hi - cam.vertical_aov * 0.5).max(cam.tilt_min),
-        (lo + cam.vertical_aov * 0.5).min(cam.tilt_max),
+        (hi - cam.vertical_aov * 0.5).max(cam.tilt_min + tol.tilt),
+        (lo + cam.vertical_aov * 0.5).min(cam.tilt_max - tol.tilt),
     );
     (tilt.0 <= tilt.1).then_some(Visible {
         target: t as u32,
         pan: (
-            normalize_pos(start + width - cam.aov * 0.5),
-            cam.aov - width,
+            normalize_pos(start + widened - cam.aov * 0.5),
+            cam.aov - widened,
         ),
         tilt,
     })
 }
 
-/// The maximal cliques of the members' tilt intervals, each with the middle of its common
-/// interval: sweep the end points upwards (starts before ends at equal values); the active set
-/// at an end is maximal when some interval started since the previous end.
 fn tilt_cliques(visible: &[Visible], members: &[usize], mut visit: impl FnMut(&[usize], f64)) {
     let mut events: Vec<(f64, u8, usize)> = members
         .iter()

@@ -16,7 +16,8 @@ pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
     )
 }
 
-/// Check `plan` against the 3D `scenario` with [`Coverage3::check`]. Ids in the plan must
+/// Check `plan` against the 3D `scenario` with [`Coverage3::check`], at the pose tolerance the
+/// plan records (as [`argus_core::verify()`] does). Ids in the plan must
 /// exist in the scenario ([`argus_core::file::check_plan`]).
 ///
 /// ```
@@ -38,7 +39,8 @@ pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
 /// assert!(!verify(&s, &p).passed());
 /// ```
 pub fn verify(scenario: &Scenario, plan: &Plan) -> Verification {
-    let coverage = Coverage3::new(scenario);
+    let claimed = scenario.with_tolerance(plan.pose_tolerance());
+    let coverage = Coverage3::new(&claimed);
     let poses: Vec<Pose3> = plan.cameras.iter().map(pose_of).collect();
     verify_with(scenario, plan, |c, t| coverage.check(&poses[c], t))
 }
@@ -53,7 +55,8 @@ pub fn perturbed(
     trials: usize,
     seed: u64,
 ) -> Perturbed {
-    let coverage = Coverage3::new(scenario);
+    let exact = scenario.with_tolerance(PoseTolerance::default());
+    let coverage = Coverage3::new(&exact);
     perturbed_with(scenario, plan, error, trials, seed, |c, t| {
         coverage.check(&pose_of(c), t).is_ok()
     })

@@ -15,6 +15,7 @@
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
 
 pub mod controller;
+pub mod environment;
 mod fleet;
 pub mod mission;
 pub mod setpoint;
@@ -23,6 +24,7 @@ pub mod surveil;
 pub mod vehicle;
 
 pub use controller::Gains;
+pub use environment::Environment;
 pub use simulate::{
     simulate, simulate_with_progress, surveil, Capture, CoverageSample, Event, Progress, Replan,
     Sample, SimOptions, SimReport,

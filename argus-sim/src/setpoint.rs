@@ -26,19 +26,24 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// transits apart already; this catches what they do not: slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
 /// lag their setpoints after a sharp turn.
+///
+/// `margin_m` widens [`SEPARATION_M`] by how far the drones' position estimates may be off
+/// from each other (0 with a perfect estimate).
 pub(crate) fn separate(
     setpoints: &mut [Setpoint],
     motion: &[Option<(DVec3, DVec3)>],
     flying: &[bool],
     now: &Scenario,
+    margin_m: f64,
 ) {
+    let separation = SEPARATION_M + margin_m;
     // Where each drone will be in LOOKAHEAD_S at its present velocity.
     let positions: Vec<Option<DVec3>> = motion
         .iter()
         .map(|m| m.map(|(p, v)| p + v * LOOKAHEAD_S))
         .collect();
     let close = |a: DVec3, b: DVec3| {
-        a.truncate().distance(b.truncate()) < SEPARATION_M && (a.z - b.z).abs() < SEPARATION_M
+        a.truncate().distance(b.truncate()) < separation && (a.z - b.z).abs() < separation
     };
     for k in 0..setpoints.len() {
         let Some(here) = positions[k].filter(|_| flying[k]) else {
@@ -62,12 +67,12 @@ pub(crate) fn separate(
                 .iter()
                 .map(|deg: &f64| {
                     there.truncate()
-                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * SEPARATION_M
+                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * separation
                 })
                 .find(|&p| crate::surveil::clear(now, here.truncate(), p, here.z));
             setpoints[k].position = match aside {
                 Some(p) => p.extend(here.z),
-                None => here + DVec3::Z * SEPARATION_M,
+                None => here + DVec3::Z * separation,
             };
             // Hold there: no feed-forward carrying it on into the other.
             setpoints[k].velocity = DVec3::ZERO;
@@ -140,7 +145,7 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
             Some((DVec3::new(2.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(&mut setpoints, &motion, &[true, true], &open_ground());
+        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
         // d1 (the higher index) gives way: SEPARATION_M from d0's position 0.5 s ahead.
         let aside = setpoints[1].position - DVec3::new(2.0, 0.0, 4.0);
         assert!((aside.length() - SEPARATION_M).abs() < 1e-9, "{aside}");
@@ -155,7 +160,7 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(-0.2, 0.0, 0.0))),
             Some((DVec3::new(0.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(&mut setpoints, &motion, &[true, true], &open_ground());
+        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
         assert_eq!(setpoints[0].position, DVec3::new(-10.0, 0.0, 4.0));
     }
 }

@@ -4,6 +4,7 @@
 //! actual simulated pose.
 
 use crate::controller::{control, Gains, Setpoint, State};
+use crate::environment::{Disturbances, Environment};
 use crate::fleet::Fleet;
 use crate::mission::{homeward, missions, pad, MissionError, Task};
 use crate::setpoint::{approach, separate, LANDING_MPS};
@@ -48,6 +49,9 @@ pub struct SimOptions {
     /// Whether flying drones keep apart on their own when their setpoints conflict (see
     /// [`crate::setpoint::SEPARATION_M`]); off, only the plan keeps them apart.
     pub separation: bool,
+    /// Navigation error and wind ([`Environment::CALM`]: a perfect estimate in still air).
+    /// The controller flies on the estimate; shots are checked from the actual pose.
+    pub environment: Environment,
 }
 
 impl Default for SimOptions {
@@ -66,9 +70,22 @@ impl Default for SimOptions {
             failures: Vec::new(),
             coverage_hz: 2.0,
             separation: true,
+            environment: Environment::CALM,
         }
     }
 }
+
+/// Where a drone really is, beside the [`State`] it flies on.
+#[derive(Debug, Clone, Copy)]
+struct Truth {
+    position: DVec3,
+    velocity: DVec3,
+    /// The yaw estimate's error: the camera pans by `setpoint yaw − heading_error`.
+    heading_error: f64,
+}
+
+/// The largest position-error integral of the integral action, m·s: a bound against wind-up.
+const INTEGRAL_LIMIT_M_S: f64 = 5.0;
 
 /// A mission event.
 #[derive(Debug, Clone, PartialEq)]
@@ -517,6 +534,9 @@ fn run(
         tolerance: None,
     };
     let mut airborne: Vec<Option<(DVec3, f64, f64)>> = vec![None; n];
+    let mut disturbances = Disturbances::new(o.environment, n);
+    let mut truth: Vec<Option<Truth>> = vec![None; n];
+    let mut integral = vec![DVec3::ZERO; n];
     for step in 0..=steps {
         let t = step as f64 * dt;
         if scenario.moving() {
@@ -602,12 +622,19 @@ fn run(
                 continue;
             }
             let body = &world.bodies[drones[k].0];
+            // What the drone knows: its pose as the navigation filter estimates it.
+            let yaw_error = DQuat::from_rotation_z(disturbances.heading_error(k));
             let state = State {
-                position: body.translation(),
+                position: body.translation() + disturbances.position_error(k),
                 velocity: body.linvel(),
-                attitude: DMat3::from_quat(*body.rotation()),
+                attitude: DMat3::from_quat(yaw_error * *body.rotation()),
                 rate: body.rotation().inverse() * body.angvel(),
             };
+            truth[k] = Some(Truth {
+                position: body.translation(),
+                velocity: body.linvel(),
+                heading_error: disturbances.heading_error(k),
+            });
             let yaw_now = {
                 let x = state.attitude.col(0);
                 x.y.atan2(x.x)
@@ -618,6 +645,7 @@ fn run(
                 &mut setpoints[k],
                 &mut tilt[k],
                 &state,
+                truth[k].as_ref().expect("set above"),
                 yaw_now,
                 t,
                 dt,
@@ -638,14 +666,34 @@ fn run(
                 .iter()
                 .map(|x| x.map(|x| (x.position, x.velocity)))
                 .collect();
-            separate(&mut setpoints, &motion, &flying, &now);
+            separate(
+                &mut setpoints,
+                &motion,
+                &flying,
+                &now,
+                o.environment.relative_error_m(),
+            );
         }
         for k in 0..n {
             airborne[k] = None;
             let Some(state) = states[k] else { continue };
+            let actual = truth[k].as_ref().expect("set with the state");
             let command = if flying[k] {
-                airborne[k] = Some((state.position, setpoints[k].yaw, tilt[k]));
-                control(v, &o.gains, &state, &setpoints[k])
+                // The camera is where the drone really is, and pans by the yaw estimate.
+                airborne[k] = Some((
+                    actual.position,
+                    setpoints[k].yaw - actual.heading_error,
+                    tilt[k],
+                ));
+                let mut sp = setpoints[k];
+                if o.gains.ki > 0.0 {
+                    // Integral action, as a bias of the position setpoint: a steady wind
+                    // leaves no offset.
+                    integral[k] = (integral[k] + (state.position - sp.position) * dt)
+                        .clamp_length_max(INTEGRAL_LIMIT_M_S);
+                    sp.position -= integral[k] * (o.gains.ki / o.gains.kx);
+                }
+                control(v, &o.gains, &state, &sp)
             } else {
                 [0.0; 4]
             };
@@ -653,7 +701,13 @@ fn run(
             energy[k] += v.power_w(thrusts[k]) * dt;
             let (f, m) = v.wrench(thrusts[k]);
             let r = *world.bodies[drones[k].0].rotation();
-            let drag = -state.velocity * v.drag_ns_per_m;
+            // Drag acts on the airspeed; a drone on the ground is held there, out of the wind.
+            let air = if flying[k] {
+                disturbances.wind()
+            } else {
+                DVec3::ZERO
+            };
+            let drag = -(actual.velocity - air) * v.drag_ns_per_m;
             let b = &mut world.bodies[drones[k].0];
             b.reset_forces(true);
             b.reset_torques(true);
@@ -662,9 +716,9 @@ fn run(
             if step % sample_every == 0 {
                 report.samples[k].push(Sample {
                     t,
-                    position: state.position,
+                    position: actual.position,
                     rotation: r,
-                    velocity: state.velocity,
+                    velocity: actual.velocity,
                     commanded: setpoints[k].position,
                     thrusts: thrusts[k],
                     energy_j: energy[k],
@@ -684,6 +738,7 @@ fn run(
             report.coverage.push(CoverageSample { t, covered });
         }
         world.step();
+        disturbances.step(dt);
         for pair in world.narrow_phase.contact_pairs() {
             if !pair.has_any_active_contact() {
                 continue;
@@ -776,6 +831,7 @@ fn advance(
     sp: &mut Setpoint,
     tilt: &mut f64,
     state: &State,
+    actual: &Truth,
     yaw_now: f64,
     t: f64,
     dt: f64,
@@ -883,7 +939,8 @@ fn advance(
                             .collect();
                         // The stabilised gimbal holds the planned pan and tilt; the body's yaw only
                         // has to bring it within the gimbal's pan range.
-                        let covered = checker.covered(state.position, *yaw, *tilt);
+                        let covered =
+                            checker.covered(actual.position, *yaw - actual.heading_error, *tilt);
                         let kept = planned.iter().filter(|x| covered.contains(x)).count();
                         event(
                             report,
@@ -900,7 +957,7 @@ fn advance(
                             drone: k,
                             camera: *camera,
                             t,
-                            position_error_m: state.position.distance(planned_position),
+                            position_error_m: actual.position.distance(planned_position),
                             covered,
                             planned,
                         });
@@ -934,7 +991,8 @@ fn advance(
                         if !approach(sp, ground, LANDING_MPS, dt) {
                             return;
                         }
-                        if state.position.z < ground.z + 0.05 && state.velocity.length() < 0.1 {
+                        // Touch-down is sensed (thrust against the ground), not estimated.
+                        if actual.position.z < ground.z + 0.05 && actual.velocity.length() < 0.1 {
                             event(report, "land", format!("d{} lands", k + 1));
                             *phase = Phase::Done;
                         }

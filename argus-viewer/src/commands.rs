@@ -12,6 +12,7 @@ use argus_core::set_cover::SOLVER;
 use argus_core::{
     plan_with, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
 };
+use argus_sim::Environment;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -439,6 +440,12 @@ pub struct SimulateArgs {
     pub plan: Option<PathBuf>,
     /// The pose tolerance to plan for (overrides the scenario camera's).
     pub tolerance: Option<PoseTolerance>,
+    /// GNSS error, σ per horizontal axis, m.
+    pub gnss: Option<f64>,
+    /// Mean wind east and north and the gusts' σ, m/s.
+    pub wind: Option<[f64; 3]>,
+    /// Seed of the GNSS error and gusts.
+    pub noise_seed: u64,
     /// Where to write the routed plan, if anywhere.
     pub output: Option<PathBuf>,
     /// Where the recording goes.
@@ -448,6 +455,10 @@ pub struct SimulateArgs {
     /// Also write the run as MCAP here.
     pub mcap: Option<PathBuf>,
 }
+
+/// With a GNSS error of σ, the 3D cameras `simulate` plans keep their standoff from walls plus
+/// this many σ.
+pub const GNSS_STANDOFF_SIGMAS: f64 = 4.0;
 
 /// Time limit of a run that flies routes, s.
 pub const ROUTES_LIMIT_S: f64 = 3600.0;
@@ -519,7 +530,26 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
             args.scenario.display()
         )));
     }
+    if let Some(g) = args.gnss {
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(CliError::input(format!(
+                "--gnss {g}: expected a non-negative number of metres"
+            )));
+        }
+    }
+    let mut environment = args.gnss.map_or(Environment::CALM, Environment::gnss);
+    if let Some([x, y, gust]) = args.wind {
+        environment.wind_mps = glam::DVec3::new(x, y, 0.0);
+        environment.gust_sigma_mps = gust;
+    }
+    environment.seed = args.noise_seed;
     let options = argus_sim::SimOptions {
+        environment,
+        gains: if args.wind.is_some() {
+            argus_sim::Gains::windy()
+        } else {
+            argus_sim::Gains::default()
+        },
         speed_mps: fleet.speed_mps,
         yaw_rate: fleet.yaw_rate,
         altitude: fleet.altitude,
@@ -560,11 +590,17 @@ fn fly_routes(
             (plan, Some(passes))
         }
         None => {
+            // A drone flying on a GNSS estimate is wherever the error puts it: the cameras
+            // keep their standoff from walls plus four standard deviations of it.
+            let standoff = (options.environment.gnss_sigma_m > 0.0).then(|| {
+                argus_3d::Options::default().standoff_m
+                    + GNSS_STANDOFF_SIGMAS * options.environment.gnss_sigma_m
+            });
             let (plan, ..) = run_planner(
                 scenario,
                 Planner::Auto,
                 &PlanOptions::default(),
-                None,
+                standoff,
                 false,
             )?;
             (plan, None)

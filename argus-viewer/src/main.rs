@@ -57,11 +57,12 @@ enum Command {
         /// [default: 1].
         #[arg(long, value_name = "M")]
         standoff: Option<f64>,
-        /// Pose tolerance M[,DEG]: every camera must cover its targets from every position
-        /// within M metres (horizontally) of its own and every heading within DEG degrees of its
-        /// own (overrides the scenario's camera.position_tolerance_m and
-        /// heading_tolerance_deg) [default: the scenario's, else 0].
-        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        /// Pose tolerance M[,DEG[,VM[,TILT]]]: every camera must cover its targets from every
+        /// position within M metres horizontally (3D: and VM vertically) of its own, every
+        /// heading within DEG degrees and every tilt within TILT degrees of its own (overrides
+        /// the scenario camera's position_tolerance_m and the like) [default: the scenario's,
+        /// else 0].
+        #[arg(long, value_name = "M[,DEG[,VM[,TILT]]]", value_parser = parse_tolerance)]
         tolerance: Option<PoseTolerance>,
         /// Grid baseline: grid spacing, metres (the paper uses 10, 5 and 2).
         #[arg(long, default_value_t = 5.0, value_name = "M")]
@@ -142,8 +143,21 @@ enum Command {
         /// status 1. Not with moving targets.
         #[arg(long, value_name = "PLAN")]
         plan: Option<PathBuf>,
-        /// Plan for this pose tolerance M[,DEG] (see `argus plan --tolerance`).
-        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        /// GNSS error: each drone's position estimate wanders with standard deviation SIGMA
+        /// metres per horizontal axis (half of it vertically) over a minute's correlation
+        /// time, its heading estimate with 1°; the drones fly on the estimate, shots are
+        /// checked from where they really are [default: a perfect estimate].
+        #[arg(long, value_name = "SIGMA")]
+        gnss: Option<f64>,
+        /// Wind VX,VY[,GUST]: the mean wind towards east and north, m/s, and the gusts'
+        /// standard deviation per axis (correlation time 3 s) [default: still air].
+        #[arg(long, value_name = "VX,VY[,GUST]", value_parser = parse_wind)]
+        wind: Option<[f64; 3]>,
+        /// Seed of the GNSS error and the gusts.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        noise_seed: u64,
+        /// Plan for this pose tolerance M[,DEG[,VM[,TILT]]] (see `argus plan --tolerance`).
+        #[arg(long, value_name = "M[,DEG[,VM[,TILT]]]", value_parser = parse_tolerance)]
         tolerance: Option<PoseTolerance>,
         /// Routes: write the plan, with its routes, here too (moving targets have no one plan).
         #[arg(short, long, value_name = "PLAN")]
@@ -181,10 +195,11 @@ enum Command {
         scenario: PathBuf,
         /// Plan file (argus-plan/1 JSON).
         plan: PathBuf,
-        /// Check at this pose tolerance M[,DEG] instead of the one the plan records: every
-        /// claimed cover must hold from every position within M metres and every heading
-        /// within DEG degrees of the camera's [default: the plan's tolerance, else 0].
-        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        /// Check at this pose tolerance M[,DEG[,VM[,TILT]]] instead of the one the plan
+        /// records: every claimed cover must hold from every position within M metres (and VM
+        /// vertically) and every heading within DEG degrees (tilt within TILT) of the camera's
+        /// [default: the plan's tolerance, else 0].
+        #[arg(long, value_name = "M[,DEG[,VM[,TILT]]]", value_parser = parse_tolerance)]
         tolerance: Option<PoseTolerance>,
     },
     /// How a plan fares when the drones miss their poses: every camera moved uniformly within
@@ -199,13 +214,10 @@ enum Command {
         scenario: PathBuf,
         /// Plan file (argus-plan/1 JSON).
         plan: PathBuf,
-        /// The error M[,DEG]: each camera anywhere within M metres horizontally and DEG
-        /// degrees of heading of its planned pose.
-        #[arg(long, value_name = "M[,DEG]", value_parser = parse_tolerance)]
+        /// The error M[,DEG[,VM[,TILT]]]: each camera anywhere within M metres horizontally
+        /// (3D: VM vertically), DEG degrees of heading and TILT of tilt of its planned pose.
+        #[arg(long, value_name = "M[,DEG[,VM[,TILT]]]", value_parser = parse_tolerance)]
         error: PoseTolerance,
-        /// 3D: each camera also up to this many metres above or below its altitude.
-        #[arg(long, default_value_t = 0.0, value_name = "M")]
-        vertical: f64,
         /// Trials.
         #[arg(long, default_value_t = 1000, value_name = "N")]
         trials: usize,
@@ -364,6 +376,28 @@ impl RecordArgs {
     }
 }
 
+fn parse_wind(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("\"{x}\" is not a number"))
+        })
+        .collect::<Result<_, _>>()?;
+    match v[..] {
+        [x, y] | [x, y, _] if !(x.is_finite() && y.is_finite()) => {
+            Err("the wind must be finite".into())
+        }
+        [_, _, g] if !(g.is_finite() && g >= 0.0) => Err(format!(
+            "the gusts' standard deviation is {g}, must not be negative"
+        )),
+        [x, y] => Ok([x, y, 0.0]),
+        [x, y, g] => Ok([x, y, g]),
+        _ => Err(format!("\"{s}\": expected VX,VY or VX,VY,GUST (m/s)")),
+    }
+}
+
 fn parse_tolerance(s: &str) -> Result<PoseTolerance, String> {
     s.parse()
         .map_err(|e: argus_core::model::ParseToleranceError| e.to_string())
@@ -492,18 +526,9 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             scenario,
             plan,
             error,
-            vertical,
             trials,
             seed,
-        } => {
-            if !(vertical.is_finite() && vertical >= 0.0) {
-                return Err(CliError::input(format!(
-                    "--vertical {vertical}: expected a non-negative number of metres"
-                )));
-            }
-            let error = PoseTolerance { vertical, ..error };
-            commands::perturb(&scenario, &plan, error, trials, seed)
-        }
+        } => commands::perturb(&scenario, &plan, error, trials, seed),
         Command::Simulate {
             scenario,
             drones,
@@ -512,6 +537,9 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             speed,
             seed,
             plan,
+            gnss,
+            wind,
+            noise_seed,
             tolerance,
             output,
             fail_drone,
@@ -520,6 +548,9 @@ fn run(cli: Cli) -> Result<Output, CliError> {
         } => commands::simulate(&commands::SimulateArgs {
             plan,
             tolerance,
+            gnss,
+            wind,
+            noise_seed,
             failures: fail_drone,
             mcap,
             scenario,

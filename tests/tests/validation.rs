@@ -346,3 +346,36 @@ fn bad_tracks_are_refused() {
         &["tracks[0].random_walk.duration_s: is 1000 s, more than 100000 steps"],
     );
 }
+
+#[test]
+fn pose_tolerances_out_of_range_are_refused_with_their_field() {
+    for (field, value, message) in [
+        (
+            "position_tolerance_m",
+            json!(-1.0),
+            "is -1, must not be negative",
+        ),
+        (
+            "vertical_tolerance_m",
+            json!(-0.5),
+            "is -0.5, must not be negative",
+        ),
+        (
+            "heading_tolerance_deg",
+            json!(90),
+            "is 90, expected a value in [0, 90)",
+        ),
+        (
+            "tilt_tolerance_deg",
+            json!(-2),
+            "is -2, expected a value in [0, 90)",
+        ),
+    ] {
+        let mut v = base();
+        v["camera"][field] = value;
+        refused_value(v, &[&format!("camera.{field}: {message}")]);
+    }
+    let mut v = base();
+    v["camera"]["position_tolerance_m"] = json!("1.5 m");
+    refused_value(v, &["camera.position_tolerance_m", "invalid type: string"]);
+}

@@ -74,16 +74,23 @@ impl PlanTolerance {
     pub fn of(tol: PoseTolerance) -> Option<Self> {
         (!tol.is_zero()).then(|| PlanTolerance {
             position_m: tol.horizontal,
-            heading_deg: round_deg(tol.heading.to_degrees()),
+            heading_deg: degrees(tol.heading),
             vertical_m: tol.vertical,
-            tilt_deg: round_deg(tol.tilt.to_degrees()),
+            tilt_deg: degrees(tol.tilt),
         })
     }
 }
 
-/// Degrees read back from radians: to 1e-9°, so that 3° comes back as 3, not 2.9999999999999996.
-fn round_deg(deg: f64) -> f64 {
-    (deg * 1e9).round() / 1e9
+/// `rad` in degrees, as a file spells them: rounded to 1e-9° when that reads back as no less
+/// than `rad` (3° comes back as 3, not 3.0000000000000004), else unrounded.
+fn degrees(rad: f64) -> f64 {
+    let deg = rad.to_degrees();
+    let rounded = (deg * 1e9).round() / 1e9;
+    if rounded.to_radians() >= rad {
+        rounded
+    } else {
+        deg
+    }
 }
 
 impl From<PlanTolerance> for PoseTolerance {

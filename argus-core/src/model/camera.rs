@@ -137,45 +137,60 @@ pub struct ParseToleranceError(String);
 impl std::str::FromStr for PoseTolerance {
     type Err = ParseToleranceError;
 
-    /// `M` or `M,DEG`: the horizontal position tolerance in metres (≥ 0) and the heading
-    /// tolerance in degrees (in [0, 90), default 0), as `argus plan --tolerance` takes them.
+    /// `M[,DEG[,VM[,TILT]]]`: the horizontal position tolerance in metres, the heading
+    /// tolerance in degrees, and for 3D the vertical tolerance in metres and the tilt tolerance
+    /// in degrees, as `argus plan --tolerance` takes them. Lengths are non-negative, angles in
+    /// [0, 90); the ones left out are 0.
     ///
     /// ```
     /// use argus_core::model::PoseTolerance;
     /// let t: PoseTolerance = "1.5,3".parse().unwrap();
     /// assert_eq!((t.horizontal, t.heading), (1.5, 3f64.to_radians()));
     /// assert_eq!("0.1".parse::<PoseTolerance>().unwrap().heading, 0.0);
+    /// let t: PoseTolerance = "1.5,3,0.5,2".parse().unwrap();
+    /// assert_eq!((t.vertical, t.tilt), (0.5, 2f64.to_radians()));
     /// assert!("-1".parse::<PoseTolerance>().is_err());
     /// assert!("1,x".parse::<PoseTolerance>().is_err());
     /// assert!("NaN".parse::<PoseTolerance>().is_err());
+    /// assert!("1,95".parse::<PoseTolerance>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let mut parts = s.split(',');
-        let number = |part: Option<&str>, what: &str| -> Result<Option<f64>, ParseToleranceError> {
-            let Some(text) = part else { return Ok(None) };
-            let v: f64 = text
-                .trim()
-                .parse()
-                .map_err(|_| ParseToleranceError(format!("{what} \"{text}\" is not a number")))?;
-            if !v.is_finite() || v < 0.0 {
+        let parts: Vec<&str> = s.split(',').collect();
+        if parts.len() > 4 {
+            return Err(ParseToleranceError(format!(
+                "\"{s}\": expected M[,DEG[,VM[,TILT]]] (metres, degrees, metres, degrees)"
+            )));
+        }
+        let what = [
+            "the position tolerance (metres)",
+            "the heading tolerance (degrees)",
+            "the vertical tolerance (metres)",
+            "the tilt tolerance (degrees)",
+        ];
+        let mut v = [0.0; 4];
+        for (i, text) in parts.iter().enumerate() {
+            let x: f64 = text.trim().parse().map_err(|_| {
+                ParseToleranceError(format!("{} \"{text}\" is not a number", what[i]))
+            })?;
+            if !x.is_finite() || x < 0.0 {
                 return Err(ParseToleranceError(format!(
-                    "{what} is {v}, must be a finite number, not negative"
+                    "{} is {x}, must be a finite number, not negative",
+                    what[i]
                 )));
             }
-            Ok(Some(v))
-        };
-        let horizontal = number(parts.next(), "the position tolerance (metres)")?.unwrap_or(0.0);
-        let heading = number(parts.next(), "the heading tolerance (degrees)")?.unwrap_or(0.0);
-        if heading >= 90.0 {
-            return Err(ParseToleranceError(format!(
-                "the heading tolerance is {heading}°, must be below 90°"
-            )));
+            if i % 2 == 1 && x >= 90.0 {
+                return Err(ParseToleranceError(format!(
+                    "{} is {x}°, must be below 90°",
+                    what[i]
+                )));
+            }
+            v[i] = x;
         }
-        if parts.next().is_some() {
-            return Err(ParseToleranceError(format!(
-                "\"{s}\": expected M or M,DEG (metres, degrees)"
-            )));
-        }
-        Ok(PoseTolerance::planar(horizontal, heading.to_radians()))
+        Ok(PoseTolerance {
+            horizontal: v[0],
+            heading: v[1].to_radians(),
+            vertical: v[2],
+            tilt: v[3].to_radians(),
+        })
     }
 }

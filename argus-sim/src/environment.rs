@@ -1,0 +1,243 @@
+//! What the real world adds to a flight: navigation error and wind.
+//!
+//! * **GNSS error**: each drone's position estimate is off by a first-order Gauss–Markov
+//!   process per axis (standard deviation σ, correlation time τ): slowly wandering, as a
+//!   consumer receiver's fix does (σ ≈ 0.5–1.5 m horizontally over tens of seconds). Most of
+//!   it is common to receivers a few metres apart (the same satellites through the same
+//!   atmosphere): a share [`Environment::gnss_own_share`] of σ is each drone's own, the rest
+//!   the fleet's.
+//! * **Heading error**: the yaw estimate is off by another such process; the stabilised
+//!   gimbal points by the estimate, so the camera's real pan is off by as much.
+//! * **Wind**: a mean horizontal wind plus gusts, a Gauss–Markov process per axis shared by
+//!   the fleet; the rotors' drag acts on the airspeed, the velocity relative to the air.
+//!
+//! The controller flies on the *estimated* state; shots are checked from the *actual* pose,
+//! so a plan's positioning tolerance is put to the test. Every draw comes from one ChaCha8
+//! stream of [`Environment::seed`]: the same seed gives the same flight.
+
+use glam::DVec3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The disturbances of a simulated flight. [`Environment::CALM`] (the default) is a perfect
+/// state estimate in still air.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Environment {
+    /// GNSS horizontal error, standard deviation per axis, m.
+    pub gnss_sigma_m: f64,
+    /// GNSS vertical error, standard deviation, m.
+    pub gnss_vertical_sigma_m: f64,
+    /// Correlation time of the GNSS error, s.
+    pub gnss_tau_s: f64,
+    /// The share of the GNSS error's σ that is each drone's own (multipath, receiver noise);
+    /// the rest, `√(1 − share²)·σ`, is common to the fleet.
+    pub gnss_own_share: f64,
+    /// Heading (yaw) estimate error, standard deviation, radians.
+    pub heading_sigma: f64,
+    /// Mean wind, m/s (east, north; vertical ignored).
+    pub wind_mps: DVec3,
+    /// Gusts: standard deviation of the wind's variation per horizontal axis, m/s.
+    pub gust_sigma_mps: f64,
+    /// Correlation time of the gusts, s.
+    pub gust_tau_s: f64,
+    /// Seed of every draw.
+    pub seed: u64,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self::CALM
+    }
+}
+
+impl Environment {
+    /// A perfect state estimate in still air: what the simulation flew before disturbances.
+    pub const CALM: Environment = Environment {
+        gnss_sigma_m: 0.0,
+        gnss_vertical_sigma_m: 0.0,
+        gnss_tau_s: 60.0,
+        gnss_own_share: 0.3,
+        heading_sigma: 0.0,
+        wind_mps: DVec3::ZERO,
+        gust_sigma_mps: 0.0,
+        gust_tau_s: 3.0,
+        seed: 0,
+    };
+
+    /// A consumer GNSS receiver without RTK: σ `sigma_m` horizontally, half of it vertically
+    /// (a barometer helps), correlated over a minute, heading σ 1°.
+    ///
+    /// ```
+    /// let e = argus_sim::Environment::gnss(0.5);
+    /// assert_eq!((e.gnss_sigma_m, e.gnss_vertical_sigma_m, e.gnss_tau_s), (0.5, 0.25, 60.0));
+    /// assert!(!e.is_calm());
+    /// ```
+    pub fn gnss(sigma_m: f64) -> Environment {
+        Environment {
+            gnss_sigma_m: sigma_m,
+            gnss_vertical_sigma_m: sigma_m * 0.5,
+            heading_sigma: 1f64.to_radians(),
+            ..Self::CALM
+        }
+    }
+
+    /// The GNSS error's shares of σ: (each drone's own, the fleet's common).
+    fn shares(&self) -> (f64, f64) {
+        let own = self.gnss_own_share.clamp(0.0, 1.0);
+        (own, (1.0 - own * own).sqrt())
+    }
+
+    /// How far two drones' position errors may differ, horizontally: three standard
+    /// deviations of the difference of their own parts, m. The separation layer keeps its
+    /// distance this much wider, as it sees only the estimates.
+    ///
+    /// ```
+    /// let e = argus_sim::Environment::gnss(0.5);
+    /// assert!((e.relative_error_m() - 3.0 * 2f64.sqrt() * 0.15).abs() < 1e-12);
+    /// assert_eq!(argus_sim::Environment::CALM.relative_error_m(), 0.0);
+    /// ```
+    pub fn relative_error_m(&self) -> f64 {
+        3.0 * std::f64::consts::SQRT_2 * self.shares().0 * self.gnss_sigma_m
+    }
+
+    /// Whether nothing disturbs the flight.
+    pub fn is_calm(&self) -> bool {
+        self.gnss_sigma_m == 0.0
+            && self.gnss_vertical_sigma_m == 0.0
+            && self.heading_sigma == 0.0
+            && self.wind_mps == DVec3::ZERO
+            && self.gust_sigma_mps == 0.0
+    }
+}
+
+/// The disturbances' state during one run: per drone its navigation errors, and the gust.
+#[derive(Debug, Clone)]
+pub struct Disturbances {
+    env: Environment,
+    rng: ChaCha8Rng,
+    /// The fleet's common part of the position error, m.
+    common_error: DVec3,
+    /// Per drone: its own part of the position error, m.
+    position_error: Vec<DVec3>,
+    /// Per drone: estimated minus actual yaw, radians.
+    heading_error: Vec<f64>,
+    gust: DVec3,
+}
+
+impl Disturbances {
+    /// The state at take-off for `drones` drones: every process drawn from its stationary
+    /// distribution.
+    pub fn new(env: Environment, drones: usize) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(env.seed);
+        let (own, common) = env.shares();
+        let mut draw = |share: f64| {
+            DVec3::new(
+                normal(&mut rng) * env.gnss_sigma_m,
+                normal(&mut rng) * env.gnss_sigma_m,
+                normal(&mut rng) * env.gnss_vertical_sigma_m,
+            ) * share
+        };
+        let common_error = draw(common);
+        let position_error = (0..drones).map(|_| draw(own)).collect();
+        let heading_error = (0..drones)
+            .map(|_| normal(&mut rng) * env.heading_sigma)
+            .collect();
+        let gust = DVec3::new(normal(&mut rng), normal(&mut rng), 0.0) * env.gust_sigma_mps;
+        Disturbances {
+            env,
+            rng,
+            common_error,
+            position_error,
+            heading_error,
+            gust,
+        }
+    }
+
+    /// Advance every process by `dt` seconds.
+    pub fn step(&mut self, dt: f64) {
+        let e = self.env;
+        let rng = &mut self.rng;
+        let (own, common) = e.shares();
+        let mut wander = |x: &mut DVec3, share: f64| {
+            x.x = markov(x.x, e.gnss_sigma_m * share, e.gnss_tau_s, dt, rng);
+            x.y = markov(x.y, e.gnss_sigma_m * share, e.gnss_tau_s, dt, rng);
+            x.z = markov(x.z, e.gnss_vertical_sigma_m * share, e.gnss_tau_s, dt, rng);
+        };
+        wander(&mut self.common_error, common);
+        for x in &mut self.position_error {
+            wander(x, own);
+        }
+        for h in &mut self.heading_error {
+            *h = markov(*h, e.heading_sigma, e.gnss_tau_s, dt, rng);
+        }
+        self.gust.x = markov(self.gust.x, e.gust_sigma_mps, e.gust_tau_s, dt, rng);
+        self.gust.y = markov(self.gust.y, e.gust_sigma_mps, e.gust_tau_s, dt, rng);
+    }
+
+    /// Drone `k`'s position estimation error (estimate minus actual), m.
+    pub fn position_error(&self, k: usize) -> DVec3 {
+        self.common_error + self.position_error[k]
+    }
+
+    /// Drone `k`'s yaw estimation error (estimate minus actual), radians.
+    pub fn heading_error(&self, k: usize) -> f64 {
+        self.heading_error[k]
+    }
+
+    /// The wind now, m/s.
+    pub fn wind(&self) -> DVec3 {
+        DVec3::new(self.env.wind_mps.x, self.env.wind_mps.y, 0.0) + self.gust
+    }
+}
+
+/// One step of a first-order Gauss–Markov process of standard deviation `sigma` and
+/// correlation time `tau`: exact discretisation, `x ← a·x + σ·√(1 − a²)·w`, `a = e^(−dt/τ)`.
+fn markov(x: f64, sigma: f64, tau: f64, dt: f64, rng: &mut ChaCha8Rng) -> f64 {
+    if sigma == 0.0 {
+        return 0.0;
+    }
+    let a = (-dt / tau).exp();
+    a * x + sigma * (1.0 - a * a).sqrt() * normal(rng)
+}
+
+/// A standard normal draw (Box–Muller).
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    let u: f64 = 1.0 - rng.random::<f64>();
+    let v: f64 = rng.random();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_processes_keep_their_standard_deviation() {
+        let env = Environment {
+            gust_sigma_mps: 2.0,
+            gust_tau_s: 1.0,
+            ..Environment::gnss(0.8)
+        };
+        let mut d = Disturbances::new(env, 1);
+        let dt = 0.05;
+        let (mut sum2, mut gust2, mut n) = (0.0, 0.0, 0);
+        for _ in 0..200_000 {
+            d.step(dt);
+            let x = d.position_error(0).x;
+            sum2 += x * x;
+            gust2 += d.gust.x * d.gust.x;
+            n += 1;
+        }
+        let sigma = (sum2 / n as f64).sqrt();
+        assert!((sigma - 0.8).abs() < 0.08, "GNSS σ {sigma}");
+        let gust = (gust2 / n as f64).sqrt();
+        assert!((gust - 2.0).abs() < 0.1, "gust σ {gust}");
+        // Calm: nothing moves.
+        let mut calm = Disturbances::new(Environment::CALM, 2);
+        calm.step(dt);
+        assert_eq!(
+            (calm.position_error(1), calm.wind()),
+            (DVec3::ZERO, DVec3::ZERO)
+        );
+    }
+}

@@ -1,0 +1,113 @@
+//! The pose tolerance through the binary: `plan --tolerance` records it, `verify` checks with
+//! the plan's tolerance or `--tolerance`, `perturb` measures a plan under random error, and
+//! bad tolerances are refused with exit code 2.
+
+mod common;
+use common::{argus, dataset, parts};
+
+fn plan(scenario: &str, tolerance: &str, out: &std::path::Path) -> String {
+    let (code, _, err) = parts(&argus([
+        "plan".as_ref(),
+        dataset(scenario).as_os_str(),
+        "--tolerance".as_ref(),
+        tolerance.as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    err
+}
+
+fn verify(scenario: &str, plan: &std::path::Path, tolerance: Option<&str>) -> (i32, String) {
+    let mut args = vec![
+        "verify".into(),
+        dataset(scenario).into_os_string(),
+        plan.as_os_str().to_owned(),
+    ];
+    if let Some(t) = tolerance {
+        args.extend(["--tolerance".into(), t.into()]);
+    }
+    let (code, out, _) = parts(&argus(args));
+    (code, out)
+}
+
+#[test]
+fn a_tolerant_plan_passes_at_its_tolerance_and_survives_that_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let robust = dir.path().join("robust.plan.json");
+    let nominal = dir.path().join("nominal.plan.json");
+    plan("paper-large.json", "1.5,3", &robust);
+    plan("paper-large.json", "0", &nominal);
+    let recorded: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&robust).unwrap()).unwrap();
+    assert_eq!(recorded["tolerance"]["position_m"], 1.5);
+    assert_eq!(recorded["tolerance"]["heading_deg"], 3.0);
+    let (code, out) = verify("paper-large.json", &robust, None);
+    assert_eq!(code, 0, "{out}");
+    assert!(
+        out.contains("checked from every pose within 1.5 m, 3°"),
+        "{out}"
+    );
+    // Looser checks pass too; the nominal plan fails at the tolerance.
+    assert_eq!(verify("paper-large.json", &robust, Some("0.5")).0, 0);
+    let (code, out) = verify("paper-large.json", &nominal, Some("1.5,3"));
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("(from every pose within 1.5 m, 3°)"), "{out}");
+    // Under random error within the tolerance, every trial covers every target.
+    let perturb = |plan: &std::path::Path| {
+        let (code, out, err) = parts(&argus([
+            "perturb".as_ref(),
+            dataset("paper-large.json").as_os_str(),
+            plan.as_os_str(),
+            "--error".as_ref(),
+            "1.5,3".as_ref(),
+            "--trials".as_ref(),
+            "200".as_ref(),
+        ]));
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let out = perturb(&robust);
+    assert!(out.contains("every target in 200 trials"), "{out}");
+    let out = perturb(&nominal);
+    assert!(out.contains("every target in 0 trials"), "{out}");
+}
+
+#[test]
+fn a_tolerance_nothing_can_hold_is_a_plan_of_uncoverable_targets() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("none.plan.json");
+    let err = plan("testbed-5.json", "5", &p);
+    assert!(err.contains("0 drones"), "{err}");
+    assert!(err.contains("at the pose tolerance of 5 m, 0°"), "{err}");
+    let (code, out) = verify("testbed-5.json", &p, None);
+    assert_eq!(code, 0, "{out}");
+}
+
+#[test]
+fn bad_tolerances_are_refused() {
+    for (bad, message) in [
+        ("-1", "must be a finite number, not negative"),
+        ("NaN", "must be a finite number, not negative"),
+        ("abc", "\"abc\" is not a number"),
+        ("1,95", "must be below 90°"),
+        ("1,2,3,4,5", "expected M[,DEG[,VM[,TILT]]]"),
+    ] {
+        for command in ["plan", "verify", "simulate"] {
+            let mut args = vec![
+                command.to_string(),
+                dataset("testbed-5.json").display().to_string(),
+            ];
+            if command == "verify" {
+                args.push(dataset("testbed-5.json").display().to_string());
+            }
+            args.extend(["--tolerance".into(), bad.into()]);
+            let (code, _, err) = parts(&argus(&args));
+            assert_eq!(code, 2, "{command} --tolerance {bad}: {err}");
+            assert!(
+                err.contains("--tolerance") && err.contains(message),
+                "{err}"
+            );
+        }
+    }
+}
