@@ -87,7 +87,37 @@ pub(crate) fn separate(
             }
         }
     }
+    // A drone on the ground cannot give way: a flying one keeps KEEP_OUT_M (widened as the
+    // separation is) from where the grounded one's estimate says it is. Both estimates share
+    // the fleet's common error, so the comparison holds however far that has drifted since the
+    // grounded one landed.
+    let keep_out = KEEP_OUT_M + margin_m;
+    let near = |a: DVec3, b: DVec3| {
+        a.truncate().distance(b.truncate()) < keep_out && (a.z - b.z).abs() < keep_out
+    };
+    for k in 0..setpoints.len() {
+        let Some(here) = positions[k].filter(|_| flying[k]) else {
+            continue;
+        };
+        for j in (0..setpoints.len()).filter(|&j| j != k && !flying[j]) {
+            let Some((there, _)) = motion[j] else {
+                continue;
+            };
+            if !near(here, there) && !near(setpoints[k].position, there) {
+                continue;
+            }
+            let away = here.truncate() - there.truncate();
+            let dir = away.try_normalize().unwrap_or(glam::DVec2::X);
+            setpoints[k].position =
+                (there.truncate() + dir * keep_out).extend(here.z.max(there.z + keep_out));
+            setpoints[k].velocity = DVec3::ZERO;
+        }
+    }
 }
+
+/// How close a flying drone may come to one on the ground, horizontally and vertically, m:
+/// two vehicle radii (0.3 m) and a margin.
+pub const KEEP_OUT_M: f64 = 0.9;
 
 /// Deceleration of the setpoint as it comes to a path corner, a configuration or the ground,
 /// m/s²: it stops there instead of overshooting at cruise speed.

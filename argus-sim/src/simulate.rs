@@ -522,7 +522,9 @@ fn run(
     let sample_every = (o.rate_hz / o.sample_hz).round().max(1.0) as u64;
     let cover_every = (o.rate_hz / o.coverage_hz).round().max(1.0) as u64;
     let steps = (o.duration_s * o.rate_hz).ceil() as u64;
-    let mut now = scenario.clone();
+    // Shots are checked from the actual poses by the exact predicate: a pose tolerance is the
+    // planner's margin for the error the flight itself now supplies.
+    let mut now = scenario.with_tolerance(argus_core::model::PoseTolerance::default());
     let no_plan = Plan {
         format: argus_core::file::PLAN_FORMAT.into(),
         scenario: scenario.name.clone(),
