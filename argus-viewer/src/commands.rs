@@ -334,7 +334,8 @@ pub fn verify(
     }
     let v = check(&scenario, &plan);
     let tol = plan.pose_tolerance();
-    let mut stdout = v.report(&scenario, &plan);
+    // Failures are explained with the limits they were checked against.
+    let mut stdout = v.report(&scenario.with_tolerance(tol), &plan);
     if !tol.is_zero() {
         stdout.push_str(&format!(
             "checked from every pose within {tol} of each camera's\n"

@@ -101,7 +101,7 @@ fn bad_tolerances_are_refused() {
             if command == "verify" {
                 args.push(dataset("testbed-5.json").display().to_string());
             }
-            args.extend(["--tolerance".into(), bad.into()]);
+            args.push(format!("--tolerance={bad}"));
             let (code, _, err) = parts(&argus(&args));
             assert_eq!(code, 2, "{command} --tolerance {bad}: {err}");
             assert!(
