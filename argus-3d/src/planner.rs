@@ -520,6 +520,13 @@ pub fn explain_uncoverable(
     candidates: &[Candidate3],
     t: usize,
 ) -> String {
+    argus_core::planner::at_tolerance(
+        why_uncoverable(coverage, candidates, t),
+        coverage.pose_tolerance(),
+    )
+}
+
+fn why_uncoverable(coverage: &Coverage3<'_>, candidates: &[Candidate3], t: usize) -> String {
     let scenario = coverage.scenario();
     let cam = &scenario.camera;
     let rect = &coverage.scene().features[t];

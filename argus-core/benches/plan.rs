@@ -1,6 +1,8 @@
 //! BCPF planning on the paper's scenarios (§7.2): paper-large (80 targets, r_max 30) and 140
 //! random targets at the nominal values (100 × 100 m, θ = 100°, r_max = 30, ε_a = 0.1).
 //!
+//! The same 140 targets with a pose tolerance of 1.5 m and 3°, beside them in the same run.
+//!
 //! The comprehensive discretisation (`approx`) and the exact optimum on 25 random targets
 //! (r_max 20, θ 100°: the paper's MATLAB needed over a minute), with BCPF sampling on the same
 //! scenario as the baseline in the same run.
@@ -8,6 +10,7 @@
 //! `cargo bench -p argus-core --bench plan`
 
 use argus_core::generate::{generate, GenerateOptions};
+use argus_core::model::PoseTolerance;
 use argus_core::{file, plan, Method, PlanOptions, Scenario};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::Path;
@@ -41,6 +44,12 @@ fn bench_plan(c: &mut Criterion) {
     };
     group.bench_function("random 140 targets, heading mid", |b| {
         b.iter(|| plan(&r140, &middle).unwrap())
+    });
+    // The same targets planned for a pose tolerance of 1.5 m and 3° (every configuration
+    // covering from every pose within it), against the plain 140 above in the same run.
+    let robust = r140.with_tolerance(PoseTolerance::planar(1.5, 3f64.to_radians()));
+    group.bench_function("random 140 targets, tolerance 1.5 m 3°", |b| {
+        b.iter(|| plan(&robust, &options).unwrap())
     });
     group.finish();
 }

@@ -4,7 +4,7 @@ use crate::bcpf::Bcpf;
 use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensive, GridSampling};
 use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlanTolerance, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
-use crate::model::Scenario;
+use crate::model::{PoseTolerance, Scenario};
 use crate::set_cover::{exact, greedy, CandidateSet};
 use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
 
@@ -487,12 +487,27 @@ fn select_with(
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see
 /// it fails a condition (tallied, most frequent first).
 pub fn explain_uncoverable(coverage: &Coverage<'_>, candidates: &[Candidate], t: usize) -> String {
-    let reason = why_uncoverable(coverage, candidates, t);
-    let tol = coverage.pose_tolerance();
-    if tol.is_zero() {
+    at_tolerance(
+        why_uncoverable(coverage, candidates, t),
+        coverage.pose_tolerance(),
+    )
+}
+
+/// An uncoverable target's `reason`, saying the pose tolerance it holds at when there is one.
+///
+/// ```
+/// use argus_core::model::PoseTolerance;
+/// use argus_core::planner::at_tolerance;
+/// let why = "wider than the angle of view allows within r_max".to_string();
+/// assert_eq!(at_tolerance(why.clone(), PoseTolerance::default()), why);
+/// let tol = PoseTolerance::planar(1.5, 3f64.to_radians());
+/// assert!(at_tolerance(why, tol).ends_with("; at the pose tolerance of 1.5 m, 3°"));
+/// ```
+pub fn at_tolerance(reason: String, tolerance: PoseTolerance) -> String {
+    if tolerance.is_zero() {
         reason
     } else {
-        format!("{reason}; at the pose tolerance of {tol}")
+        format!("{reason}; at the pose tolerance of {tolerance}")
     }
 }
 

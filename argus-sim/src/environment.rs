@@ -15,8 +15,13 @@
 //! so a plan's positioning tolerance is put to the test. Every draw comes from one ChaCha8
 //! stream of [`Environment::seed`]: the same seed gives the same flight.
 
+use crate::mission::CLEARANCE_M;
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
+
+/// How many standard deviations of the GNSS error the drones keep from walls, roofs and people
+/// on top of their clearance (and `argus simulate`'s cameras on top of their standoff).
+pub const GNSS_SIGMAS: f64 = 4.0;
 use rand_chacha::ChaCha8Rng;
 
 /// The disturbances of a simulated flight. [`Environment::CALM`] (the default) is a perfect
@@ -98,6 +103,18 @@ impl Environment {
     /// ```
     pub fn relative_error_m(&self) -> f64 {
         3.0 * std::f64::consts::SQRT_2 * self.shares().0 * self.gnss_sigma_m
+    }
+
+    /// The clearance transits keep from walls, roofs and people: [`CLEARANCE_M`] plus four
+    /// standard deviations of the GNSS error, m.
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// assert_eq!(Environment::CALM.clearance_m(), argus_sim::mission::CLEARANCE_M);
+    /// assert_eq!(Environment::gnss(0.5).clearance_m(), 3.0);
+    /// ```
+    pub fn clearance_m(&self) -> f64 {
+        CLEARANCE_M + GNSS_SIGMAS * self.gnss_sigma_m
     }
 
     /// Whether nothing disturbs the flight.

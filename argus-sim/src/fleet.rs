@@ -39,6 +39,7 @@ impl Fleet<'_> {
             home: pad(o.depot, j),
             altitude: o.altitude,
             dwell_s: o.dwell_s,
+            clearance_m: o.environment.clearance_m(),
         };
         let unvisited = match self.phase[k] {
             Phase::Task { i, .. } => cameras_in(&self.tasks[k][i..]),

@@ -80,6 +80,7 @@ pub fn missions(
     depot: DVec3,
     altitude: f64,
     dwell_s: f64,
+    clearance_m: f64,
 ) -> Result<Vec<Vec<Task>>, MissionError> {
     if plan.routes.is_empty() {
         return Err(MissionError::NoRoutes);
@@ -98,6 +99,7 @@ pub fn missions(
                 home: pad(depot, k),
                 altitude,
                 dwell_s,
+                clearance_m,
             };
             leg.tasks(pad(depot, k), &cameras)
         })
@@ -154,6 +156,9 @@ pub struct Leg<'a> {
     pub altitude: f64,
     /// Hold time before each shot.
     pub dwell_s: f64,
+    /// Clearance of the transits from everything, m ([`CLEARANCE_M`] unless the navigation
+    /// error needs more).
+    pub clearance_m: f64,
 }
 
 impl Leg<'_> {
@@ -169,7 +174,13 @@ impl Leg<'_> {
         for &c in cameras {
             let cam = &self.plan.cameras[c];
             let p = self.position(c);
-            tasks.push(Task::Fly(path(self.scenario, at, p, self.drone)?));
+            tasks.push(Task::Fly(path_within(
+                self.scenario,
+                at,
+                p,
+                self.drone,
+                self.clearance_m,
+            )?));
             tasks.push(Task::Capture {
                 camera: c,
                 yaw: cam.heading_deg.to_radians(),
@@ -185,6 +196,7 @@ impl Leg<'_> {
                 self.home,
                 self.altitude,
                 self.drone,
+                self.clearance_m,
             )?);
         } else {
             tasks.push(Task::Land);
@@ -200,10 +212,11 @@ pub fn homeward(
     home: DVec3,
     altitude: f64,
     layer: (usize, usize),
+    clearance_m: f64,
 ) -> Result<Vec<Task>, MissionError> {
     let above = home + DVec3::Z * altitude.max(1.0);
     Ok(vec![
-        Task::Fly(path(scenario, from, above, layer)?),
+        Task::Fly(path_within(scenario, from, above, layer, clearance_m)?),
         Task::Land,
     ])
 }
@@ -234,6 +247,17 @@ pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
 /// assert_eq!(open, Ok(0.0));
 /// ```
 pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, String> {
+    ceiling_within(scenario, a, b, CLEARANCE_M)
+}
+
+/// [`ceiling`] keeping `clearance` metres (instead of [`CLEARANCE_M`]) from everything, for
+/// drones whose navigation error needs more room.
+pub fn ceiling_within(
+    scenario: &Scenario,
+    a: DVec2,
+    b: DVec2,
+    clearance: f64,
+) -> Result<f64, String> {
     let way = Segment::new(a, b);
     let near = |s: &Segment| {
         segments_intersect(&way, s)
@@ -244,21 +268,21 @@ pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, String> {
                 point_segment_distance(way.b, s),
             ]
             .iter()
-            .any(|&d| d < CLEARANCE_M)
+            .any(|&d| d < clearance)
     };
     let mut top: f64 = 0.0;
     for o in &scenario.obstacles {
         let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
         if encloses || o.edges().any(|e| near(&e)) {
             match o.height {
-                Some(h) => top = top.max(h + CLEARANCE_M),
+                Some(h) => top = top.max(h + clearance),
                 None => return Err(o.id.clone()),
             }
         }
     }
     for t in &scenario.targets {
         if near(&t.segment()) {
-            top = top.max(t.top() + CLEARANCE_M);
+            top = top.max(t.top() + clearance);
         }
     }
     Ok(top)
@@ -272,7 +296,18 @@ pub fn path(
     b: DVec3,
     layer: (usize, usize),
 ) -> Result<Vec<DVec3>, MissionError> {
-    let top = ceiling(scenario, a.truncate(), b.truncate())
+    path_within(scenario, a, b, layer, CLEARANCE_M)
+}
+
+/// [`path`] over the [`ceiling_within`] `clearance` metres.
+pub fn path_within(
+    scenario: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+    clearance: f64,
+) -> Result<Vec<DVec3>, MissionError> {
+    let top = ceiling_within(scenario, a.truncate(), b.truncate(), clearance)
         .map_err(|obstacle| MissionError::Unbounded {
             from: a.to_array(),
             to: b.to_array(),

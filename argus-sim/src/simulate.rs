@@ -383,7 +383,14 @@ pub fn simulate_with_progress(
     o: &SimOptions,
     progress: impl FnMut(Progress),
 ) -> Result<SimReport, MissionError> {
-    let tasks = missions(scenario, plan, o.depot, o.altitude, o.dwell_s)?;
+    let tasks = missions(
+        scenario,
+        plan,
+        o.depot,
+        o.altitude,
+        o.dwell_s,
+        o.environment.clearance_m(),
+    )?;
     run(scenario, tasks, Mode::Routes(plan), o, progress)
 }
 
@@ -585,7 +592,8 @@ fn run(
                     if matches!(phase[k], Phase::Task { .. }) {
                         let home = pad(o.depot, k);
                         let from = setpoints[k].position;
-                        tasks[k] = homeward(&now, from, home, o.altitude, (k, n))?;
+                        let clearance = o.environment.clearance_m();
+                        tasks[k] = homeward(&now, from, home, o.altitude, (k, n), clearance)?;
                         phase[k] = Phase::Task {
                             i: 0,
                             since: t,

@@ -457,10 +457,6 @@ pub struct SimulateArgs {
     pub mcap: Option<PathBuf>,
 }
 
-/// With a GNSS error of σ, the 3D cameras `simulate` plans keep their standoff from walls plus
-/// this many σ.
-pub const GNSS_STANDOFF_SIGMAS: f64 = 4.0;
-
 /// Time limit of a run that flies routes, s.
 pub const ROUTES_LIMIT_S: f64 = 3600.0;
 /// Longest default watch of moving targets, s.
@@ -595,7 +591,7 @@ fn fly_routes(
             // keep their standoff from walls plus four standard deviations of it.
             let standoff = (options.environment.gnss_sigma_m > 0.0).then(|| {
                 argus_3d::Options::default().standoff_m
-                    + GNSS_STANDOFF_SIGMAS * options.environment.gnss_sigma_m
+                    + argus_sim::environment::GNSS_SIGMAS * options.environment.gnss_sigma_m
             });
             let (plan, ..) = run_planner(
                 scenario,
