@@ -111,3 +111,35 @@ fn bad_tolerances_are_refused() {
         }
     }
 }
+
+/// `simulate` flies on a GNSS estimate (σ 0.5 m) in a 5 m/s wind with 1.5 m/s gusts: the plan
+/// for a 1.5 m, 3°, 0.75 m tolerance captures all 40 plaza targets from the actual poses with
+/// no collision; the plan without a tolerance, through the same error, misses some.
+#[test]
+fn a_tolerant_plan_survives_gnss_error_and_wind_in_the_simulation() {
+    let fly = |tolerance: &str| {
+        let (code, _, err) = parts(&argus([
+            "simulate",
+            dataset("plaza-3d.json").to_str().unwrap(),
+            "--drones",
+            "3",
+            "--gnss",
+            "0.5",
+            "--wind",
+            "5,0,1.5",
+            "--noise-seed",
+            "4",
+            &format!("--tolerance={tolerance}"),
+        ]));
+        assert!(err.contains("collisions: 0;"), "{err}");
+        (code, err)
+    };
+    let (code, err) = fly("1.5,3,0.75");
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("captured (checked from the actual poses): 40 of 40"),
+        "{err}"
+    );
+    let (_, err) = fly("0");
+    assert!(!err.contains("actual poses): 40 of 40"), "{err}");
+}
