@@ -117,6 +117,44 @@ impl Environment {
         CLEARANCE_M + GNSS_SIGMAS * self.gnss_sigma_m
     }
 
+    /// A scenario's `fleet.environment` over the consumer-grade defaults of
+    /// [`Environment::gnss`]`(0.5)`.
+    ///
+    /// ```
+    /// use argus_core::file::EnvironmentSpec;
+    /// use argus_sim::Environment;
+    /// let e = Environment::from_spec(&EnvironmentSpec {
+    ///     wind_mps: Some([5.0, 0.0]),
+    ///     ..Default::default()
+    /// });
+    /// assert_eq!((e.gnss_sigma_m, e.wind_mps.x), (0.5, 5.0));
+    /// ```
+    pub fn from_spec(spec: &argus_core::file::EnvironmentSpec) -> Environment {
+        let sigma = spec.gnss_sigma_m.unwrap_or(0.5);
+        let d = Environment::gnss(sigma);
+        let wind = spec.wind_mps.unwrap_or([0.0; 2]);
+        Environment {
+            gnss_sigma_m: sigma,
+            gnss_vertical_sigma_m: spec
+                .gnss_vertical_sigma_m
+                .unwrap_or(d.gnss_vertical_sigma_m),
+            gnss_tau_s: spec.gnss_tau_s.unwrap_or(d.gnss_tau_s),
+            gnss_own_share: spec.gnss_own_share.unwrap_or(d.gnss_own_share),
+            heading_sigma: spec
+                .heading_sigma_deg
+                .map_or(d.heading_sigma, f64::to_radians),
+            wind_mps: DVec3::new(wind[0], wind[1], 0.0),
+            gust_sigma_mps: spec.gust_sigma_mps.unwrap_or(0.0),
+            gust_tau_s: spec.gust_tau_s.unwrap_or(d.gust_tau_s),
+            seed: spec.seed.unwrap_or(0),
+        }
+    }
+
+    /// Whether the air moves (the controller then needs integral action).
+    pub fn windy(&self) -> bool {
+        self.wind_mps != DVec3::ZERO || self.gust_sigma_mps > 0.0
+    }
+
     /// Whether nothing disturbs the flight.
     pub fn is_calm(&self) -> bool {
         self.gnss_sigma_m == 0.0

@@ -445,8 +445,8 @@ pub struct SimulateArgs {
     pub gnss: Option<f64>,
     /// Mean wind east and north and the gusts' σ, m/s.
     pub wind: Option<[f64; 3]>,
-    /// Seed of the GNSS error and gusts.
-    pub noise_seed: u64,
+    /// Seed of the GNSS error and gusts (overrides the scenario's).
+    pub noise_seed: Option<u64>,
     /// Where to write the routed plan, if anywhere.
     pub output: Option<PathBuf>,
     /// Where the recording goes.
@@ -534,15 +534,29 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
             )));
         }
     }
-    let mut environment = args.gnss.map_or(Environment::CALM, Environment::gnss);
+    // The scenario's environment, then the flags over it.
+    let mut environment = fleet
+        .environment
+        .as_ref()
+        .map_or(Environment::CALM, Environment::from_spec);
+    if let Some(sigma) = args.gnss {
+        environment = Environment {
+            gnss_sigma_m: sigma,
+            gnss_vertical_sigma_m: sigma * 0.5,
+            heading_sigma: Environment::gnss(sigma).heading_sigma,
+            ..environment
+        };
+    }
     if let Some([x, y, gust]) = args.wind {
         environment.wind_mps = glam::DVec3::new(x, y, 0.0);
         environment.gust_sigma_mps = gust;
     }
-    environment.seed = args.noise_seed;
+    if let Some(seed) = args.noise_seed {
+        environment.seed = seed;
+    }
     let options = argus_sim::SimOptions {
         environment,
-        gains: if args.wind.is_some() {
+        gains: if environment.windy() {
             argus_sim::Gains::windy()
         } else {
             argus_sim::Gains::default()

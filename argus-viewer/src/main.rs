@@ -146,16 +146,19 @@ enum Command {
         /// GNSS error: each drone's position estimate wanders with standard deviation SIGMA
         /// metres per horizontal axis (half of it vertically) over a minute's correlation
         /// time, its heading estimate with 1°; the drones fly on the estimate, shots are
-        /// checked from where they really are [default: a perfect estimate].
+        /// checked from where they really are [default: the scenario's fleet.environment,
+        /// else a perfect estimate].
         #[arg(long, value_name = "SIGMA")]
         gnss: Option<f64>,
         /// Wind VX,VY[,GUST]: the mean wind towards east and north, m/s, and the gusts'
-        /// standard deviation per axis (correlation time 3 s) [default: still air].
+        /// standard deviation per axis (correlation time 3 s) [default: the scenario's
+        /// fleet.environment, else still air].
         #[arg(long, value_name = "VX,VY[,GUST]", value_parser = parse_wind)]
         wind: Option<[f64; 3]>,
-        /// Seed of the GNSS error and the gusts.
-        #[arg(long, default_value_t = 1, value_name = "N")]
-        noise_seed: u64,
+        /// Seed of the GNSS error and the gusts [default: the scenario's
+        /// fleet.environment.seed, else 0].
+        #[arg(long, value_name = "N")]
+        noise_seed: Option<u64>,
         /// Plan for this pose tolerance M[,DEG[,VM[,TILT]]] (see `argus plan --tolerance`).
         #[arg(long, value_name = "M[,DEG[,VM[,TILT]]]", value_parser = parse_tolerance)]
         tolerance: Option<PoseTolerance>,

@@ -379,3 +379,24 @@ fn pose_tolerances_out_of_range_are_refused_with_their_field() {
     v["camera"]["position_tolerance_m"] = json!("1.5 m");
     refused_value(v, &["camera.position_tolerance_m", "invalid type: string"]);
 }
+
+#[test]
+fn a_fleet_environment_out_of_range_is_refused_with_its_field() {
+    for (field, value, message) in [
+        ("gnss_sigma_m", json!(-0.5), "is -0.5, must not be negative"),
+        ("gnss_tau_s", json!(0), "is 0, must be positive"),
+        (
+            "gnss_own_share",
+            json!(1.5),
+            "is 1.5, expected a value in [0, 1]",
+        ),
+        ("gust_sigma_mps", json!(-1), "is -1, must not be negative"),
+    ] {
+        let mut v = base();
+        v["fleet"] = json!({"drones": 2, "environment": {field: value}});
+        refused_value(v, &[&format!("fleet.environment.{field}: {message}")]);
+    }
+    let mut v = base();
+    v["fleet"] = json!({"drones": 2, "environment": {"wind": [5, 0]}});
+    refused_value(v, &["fleet.environment", "unknown field `wind`"]);
+}

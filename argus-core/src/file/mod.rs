@@ -17,9 +17,9 @@ pub use plan_file::{
     Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT,
 };
 pub use scenario_file::{
-    scenario_schema, AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, RandomWalkSpec,
-    ScenarioFile, TargetSpec, TrackSpec, VehicleSpec, WaypointSpec, FLEET_OBJECTIVES,
-    SCENARIO_FORMAT,
+    scenario_schema, AltitudesSpec, CameraSpec, EnvironmentSpec, FleetSpec, ObstacleSpec,
+    RandomWalkSpec, ScenarioFile, TargetSpec, TrackSpec, VehicleSpec, WaypointSpec,
+    FLEET_OBJECTIVES, SCENARIO_FORMAT,
 };
 pub use set_system::{SetConfiguration, SetSystem};
 pub use validate::{check_plan, validate_scenario};

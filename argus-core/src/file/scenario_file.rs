@@ -160,6 +160,44 @@ pub struct FleetSpec {
     /// (`argus simulate`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<VehicleSpec>,
+    /// Navigation error and wind for `argus simulate`, over consumer-grade defaults (GNSS σ
+    /// 0.5 m); without this section the simulation has a perfect estimate in still air.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub environment: Option<EnvironmentSpec>,
+}
+
+/// The simulated flight's disturbances (`fleet.environment`); every field optional.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentSpec {
+    /// GNSS error, standard deviation per horizontal axis, metres (≥ 0; default 0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_sigma_m: Option<f64>,
+    /// GNSS error, vertical standard deviation, metres (≥ 0; default half the horizontal).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_vertical_sigma_m: Option<f64>,
+    /// Correlation time of the GNSS error, seconds (> 0; default 60).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_tau_s: Option<f64>,
+    /// The share of the GNSS error's σ that is each drone's own, the rest common to the fleet
+    /// (in [0, 1]; default 0.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_own_share: Option<f64>,
+    /// Heading estimate error, standard deviation, degrees (≥ 0; default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_sigma_deg: Option<f64>,
+    /// Mean wind `[east, north]`, m/s (default none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind_mps: Option<[f64; 2]>,
+    /// Gusts: standard deviation per horizontal axis, m/s (≥ 0; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gust_sigma_mps: Option<f64>,
+    /// Correlation time of the gusts, seconds (> 0; default 3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gust_tau_s: Option<f64>,
+    /// Seed of the errors and gusts (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
 }
 
 /// Quadrotor parameters for the simulation; every field optional, each positive.
@@ -205,6 +243,7 @@ impl FleetSpec {
             objective: default_objective(),
             battery_j: None,
             vehicle: None,
+            environment: None,
         }
     }
 }

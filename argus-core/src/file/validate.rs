@@ -509,6 +509,38 @@ fn validate_fleet(f: &super::FleetSpec, p: &mut Problems) -> Option<Fleet> {
             }
         }
     }
+    if let Some(e) = &f.environment {
+        for (name, value) in [
+            ("gnss_sigma_m", e.gnss_sigma_m),
+            ("gnss_vertical_sigma_m", e.gnss_vertical_sigma_m),
+            ("heading_sigma_deg", e.heading_sigma_deg),
+            ("gust_sigma_mps", e.gust_sigma_mps),
+        ] {
+            let path = format!("fleet.environment.{name}");
+            if let Some(x) = value {
+                if p.finite(&path, x) && x < 0.0 {
+                    p.add(path, format!("is {x}, must not be negative"));
+                }
+            }
+        }
+        for (name, value) in [("gnss_tau_s", e.gnss_tau_s), ("gust_tau_s", e.gust_tau_s)] {
+            let path = format!("fleet.environment.{name}");
+            if let Some(x) = value {
+                if p.finite(&path, x) && x <= 0.0 {
+                    p.add(path, format!("is {x}, must be positive"));
+                }
+            }
+        }
+        if let Some(x) = e.gnss_own_share {
+            let path = "fleet.environment.gnss_own_share";
+            if p.finite(path, x) && !(0.0..=1.0).contains(&x) {
+                p.add(path, format!("is {x}, expected a value in [0, 1]"));
+            }
+        }
+        if let Some(w) = e.wind_mps {
+            p.point("fleet.environment.wind_mps", w);
+        }
+    }
     (p.0.len() == before).then(|| Fleet {
         drones: f.drones,
         depot: glam::DVec3::from(f.depot),
@@ -519,6 +551,7 @@ fn validate_fleet(f: &super::FleetSpec, p: &mut Problems) -> Option<Fleet> {
         objective: f.objective.clone(),
         battery_j: f.battery_j,
         vehicle: f.vehicle.clone().unwrap_or_default(),
+        environment: f.environment.clone(),
     })
 }
 

@@ -91,6 +91,9 @@ pub struct Fleet {
     pub battery_j: Option<f64>,
     /// Overrides of the simulated quadrotor's parameters, validated (all positive).
     pub vehicle: crate::file::VehicleSpec,
+    /// The simulated flight's navigation error and wind, validated; `None`: a perfect estimate
+    /// in still air.
+    pub environment: Option<crate::file::EnvironmentSpec>,
 }
 
 impl Fleet {
@@ -108,6 +111,7 @@ impl Fleet {
             objective: spec.objective,
             battery_j: spec.battery_j,
             vehicle: crate::file::VehicleSpec::default(),
+            environment: None,
         }
     }
 }
