@@ -84,7 +84,8 @@ struct Truth {
     heading_error: f64,
 }
 
-/// How far a drone may lag its setpoint along a path before the setpoint waits for it, m.
+/// How far a drone flying in wind may lag its setpoint along a path before the setpoint waits
+/// for it, m.
 const MAX_LAG_M: f64 = 1.0;
 
 /// The largest position-error integral of the integral action, m·s: a bound against wind-up.
@@ -890,9 +891,11 @@ fn advance(
                 match task {
                     Task::Fly(points) => {
                         let goal = points[leg];
-                        // The setpoint waits for a drone that lags it (a headwind beyond what
-                        // the tilt can hold), so that it never cuts a corner of its path.
-                        if state.position.distance(sp.position) > MAX_LAG_M {
+                        // In wind, the setpoint waits for a drone that lags it (a headwind
+                        // beyond what the tilt can hold), so that it never cuts a corner of
+                        // its path.
+                        if o.environment.windy() && state.position.distance(sp.position) > MAX_LAG_M
+                        {
                             return;
                         }
                         if !approach(sp, goal, o.speed_mps, dt) {
