@@ -201,7 +201,12 @@ impl fmt::Display for DescribedFailure<'_> {
             Occluder::Target(i) => format!("target {}", s.targets[i].id),
             Occluder::Obstacle(i) => format!("obstacle {}", s.obstacles[i].id),
         };
+        // Something in the way says it all; a limit, with a tolerance, had to hold from every
+        // pose of it, which the sentence then says.
         match *self.0 {
+            Failure::InsideObstacle { obstacle } => {
+                return write!(f, "inside obstacle {}", s.obstacles[obstacle].id)
+            }
             Failure::Clearance { by, distance } => {
                 return write!(
                     f,
@@ -211,12 +216,6 @@ impl fmt::Display for DescribedFailure<'_> {
                 )
             }
             Failure::Occluded { by } => return write!(f, "occluded by {}", name(by)),
-            _ => {}
-        }
-        match *self.0 {
-            Failure::InsideObstacle { obstacle } => {
-                write!(f, "inside obstacle {}", s.obstacles[obstacle].id)
-            }
             Failure::TooFar { distance } => {
                 write!(f, "range: {distance:.3} m away, r_max = {} m", cam.r_max)
             }
@@ -254,11 +253,9 @@ impl fmt::Display for DescribedFailure<'_> {
                 cam.tilt_min.to_degrees(),
                 cam.tilt_max.to_degrees()
             ),
-            Failure::Occluded { .. } | Failure::Clearance { .. } => Ok(()),
         }?;
-        // Range, facing and view limits are met with the disk and headings of the tolerance.
         let tol = &cam.tolerance;
-        if !tol.is_zero() && !matches!(self.0, Failure::InsideObstacle { .. }) {
+        if !tol.is_zero() {
             write!(f, " (from every pose within {tol})")?;
         }
         Ok(())
@@ -599,7 +596,7 @@ impl<'s> Coverage<'s> {
         let explained_width = if explain { Some(width()?) } else { None };
 
         let blocked = if delta > 0.0 {
-            self.occluded_from_disk(view, t, qa, qb, delta)
+            self.occluded_from_disk(view, t, qa, qb)
         } else {
             self.occluded(view, t, qa, qb)
         };
@@ -642,20 +639,12 @@ impl<'s> Coverage<'s> {
         by
     }
 
-    /// [`Coverage::occluded`] from every point of the disk of radius `delta` around the view's
-    /// position: the first occluder meeting the quadrilateral `(qa, qb, t_b, t_a)` of the outer
+    /// [`Coverage::occluded`] from every point of the tolerance disk around the view's position: the first occluder meeting the quadrilateral `(qa, qb, t_b, t_a)` of the outer
     /// tangents from the feature's ends (the disk itself is the clearance test's).
-    fn occluded_from_disk(
-        &self,
-        view: &View,
-        t: usize,
-        qa: DVec2,
-        qb: DVec2,
-        delta: f64,
-    ) -> Option<Occluder> {
+    fn occluded_from_disk(&self, view: &View, t: usize, qa: DVec2, qb: DVec2) -> Option<Occluder> {
         let p = view.position;
         let target = &self.prepared[t];
-        let rho = self.disk_radius().max(delta);
+        let rho = self.disk_radius();
         // The tangent point from q on the disk, on the side `turn` (−1 clockwise of q's
         // direction, +1 counter-clockwise): at angle acos(ρ / d) from that direction.
         let tangent = |q: DVec2, turn: f64| {
