@@ -73,6 +73,7 @@
 //! ```
 
 use crate::scene::{Rect, Scene};
+use argus_core::coverage::{cone_normals, disk_faces};
 use argus_core::geometry::{angle_between, orient, Side};
 use argus_core::model::PoseTolerance;
 use argus_core::spatial::SegmentGrid;
@@ -275,15 +276,15 @@ impl<'s> Coverage3<'s> {
         let angle = angle_between(target.pose, flat);
         let facing = if delta > 0.0 {
             // The disk in front of the footprint's line and inside the φ-cone (as in 2D).
-            let clear = delta + self.tol.length;
-            let phi = cam.max_view_angle.min(std::f64::consts::FRAC_PI_2);
-            let (ccw, cw) = (
-                DVec2::from_angle(phi).rotate(target.pose),
-                DVec2::from_angle(-phi).rotate(target.pose),
-            );
-            (p.truncate() - target.a).dot(target.pose) > clear
-                && (phi >= std::f64::consts::FRAC_PI_2
-                    || (flat.dot(-ccw.perp()) >= clear && flat.dot(cw.perp()) >= clear))
+            let cone = cone_normals(target.pose, cam.max_view_angle);
+            disk_faces(
+                p.truncate(),
+                target.a,
+                target.pose,
+                flat,
+                cone,
+                delta + self.tol.length,
+            )
         } else {
             let front = if target.faces_left() {
                 Side::Left

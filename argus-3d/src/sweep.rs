@@ -122,20 +122,18 @@ fn visible(coverage: &Coverage3<'_>, cam: &Camera, p: DVec3, t: usize) -> Option
     let widen = |d: f64| (reach / d).min(1.0).asin();
     let (wa, wb) = (widen(da.length()), widen(db.length()));
     let width = da.angle_to(db).abs();
-    let (ws, we) = if da.perp_dot(db) >= 0.0 {
-        (wa + tol.heading, wb + tol.heading)
+    // The end met first counter-clockwise, and each end's widening from it on.
+    let (first, ws, we) = if da.perp_dot(db) >= 0.0 {
+        (da, wa, wb)
     } else {
-        (wb + tol.heading, wa + tol.heading)
+        (db, wb, wa)
     };
+    let (ws, we) = (ws + tol.heading, we + tol.heading);
     let widened = width + ws + we;
     if widened > cam.aov {
         return None;
     }
-    let start = if da.perp_dot(db) >= 0.0 {
-        polar(da)
-    } else {
-        polar(db)
-    } - ws;
+    let start = polar(first) - ws;
     let (lo, hi) = r
         .corners()
         .iter()

@@ -17,8 +17,10 @@
 //! [`crate::Coverage`] decides it: ranges narrowed by δ at both ends, the facing wedge moved δ
 //! inwards (its apex `δ / sin φ` ahead of `M`), and the angle-of-view condition
 //! `∠a'xb' + asin(δ/|x − a'|) + asin(δ/|x − b'|) ≤ θ − 2γ`, whose boundary the AOV arc of
-//! θ − 2γ moved `δ / sin((θ − 2γ)/2)` along the pose meets on the axis and follows closely. The full CPF (occlusion areas removed) is not needed for
-//! BCPF sampling: the coverage predicate rejects occluded candidates.
+//! θ − 2γ moved `δ / sin((θ − 2γ)/2)` along the pose meets on the axis and follows closely.
+//!
+//! The full CPF (occlusion areas removed) is not needed for BCPF sampling: the coverage
+//! predicate rejects occluded candidates.
 
 pub use crate::geometry::Curve;
 use crate::geometry::{angle_between, point_segment_distance, polar, Segment};

@@ -305,9 +305,8 @@ struct Prepared {
     pose: DVec2,
     /// The side of `a → b` the target faces.
     front: Side,
-    /// Inward unit normals of the two edges of the φ-cone at the midpoint (the pose itself
-    /// when φ = 90°): the pose tolerance keeps the camera δ inside both.
-    cone: [DVec2; 2],
+    /// The φ-cone at the midpoint ([`cone_normals`]), for the pose tolerance.
+    cone: Option<[DVec2; 2]>,
 }
 
 impl<'s> Coverage<'s> {
@@ -338,21 +337,12 @@ impl<'s> Coverage<'s> {
             .filter(|(_, o)| o.closed && o.points.len() >= 3)
             .map(|(k, _)| k)
             .collect();
-        let phi = scenario
-            .camera
-            .max_view_angle
-            .min(std::f64::consts::FRAC_PI_2);
+        let phi = scenario.camera.max_view_angle;
         let prepared = scenario
             .targets
             .iter()
             .map(|t| {
                 let feature = t.feature();
-                // The edge rays are the pose turned by ±φ; the cone lies clockwise of the one
-                // turned counter-clockwise, and the other way round.
-                let (ccw, cw) = (
-                    DVec2::from_angle(phi).rotate(t.pose),
-                    DVec2::from_angle(-phi).rotate(t.pose),
-                );
                 Prepared {
                     a: t.a,
                     b: t.b,
@@ -365,7 +355,7 @@ impl<'s> Coverage<'s> {
                     } else {
                         Side::Right
                     },
-                    cone: [-ccw.perp(), cw.perp()],
+                    cone: cone_normals(t.pose, phi),
                 }
             })
             .collect();
@@ -536,10 +526,7 @@ impl<'s> Coverage<'s> {
         if delta > 0.0 {
             // The disk in the open half-plane in front, and inside the φ-cone.
             let clear = delta + self.tol.length;
-            let ahead = (p - target.a).dot(target.pose) > clear;
-            let in_cone = cam.max_view_angle >= std::f64::consts::FRAC_PI_2
-                || target.cone.iter().all(|n| sight.dot(*n) >= clear);
-            if !(ahead && in_cone) {
+            if !disk_faces(p, target.a, target.pose, sight, target.cone, clear) {
                 return Err(Failure::Facing {
                     angle: angle_between(target.pose, sight),
                 });
@@ -697,6 +684,45 @@ impl<'s> Coverage<'s> {
             Err(Failure::OutsideView { excess })
         }
     }
+}
+
+/// The φ-cone at a target's midpoint as the inward unit normals of its two edges (the pose
+/// turned by ±φ; the cone lies clockwise of the one turned counter-clockwise, and the other way
+/// round); `None` for φ ≥ 90°, where the front half-plane alone decides.
+///
+/// ```
+/// use argus_core::coverage::cone_normals;
+/// use glam::DVec2;
+/// let [a, b] = cone_normals(DVec2::Y, 45f64.to_radians()).unwrap();
+/// let inside = DVec2::new(0.1, 1.0); // 6° off the pose
+/// assert!(inside.dot(a) > 0.0 && inside.dot(b) > 0.0);
+/// assert!(DVec2::new(1.0, 0.5).dot(a).min(DVec2::new(1.0, 0.5).dot(b)) < 0.0); // 63° off
+/// assert!(cone_normals(DVec2::Y, std::f64::consts::FRAC_PI_2).is_none());
+/// ```
+pub fn cone_normals(pose: DVec2, phi: f64) -> Option<[DVec2; 2]> {
+    if phi >= std::f64::consts::FRAC_PI_2 {
+        return None;
+    }
+    let (ccw, cw) = (
+        DVec2::from_angle(phi).rotate(pose),
+        DVec2::from_angle(-phi).rotate(pose),
+    );
+    Some([-ccw.perp(), cw.perp()])
+}
+
+/// Whether the disk of radius `clear` around `p` lies in front of a target — more than `clear`
+/// beyond the line through `a` along the unit `pose`, and, `sight` being `p` less the midpoint,
+/// at least `clear` inside both edges of its φ-cone ([`cone_normals`]): the facing condition
+/// from every point of the disk (a disk lies in a half-plane iff its centre is its radius inside).
+pub fn disk_faces(
+    p: DVec2,
+    a: DVec2,
+    pose: DVec2,
+    sight: DVec2,
+    cone: Option<[DVec2; 2]>,
+    clear: f64,
+) -> bool {
+    (p - a).dot(pose) > clear && cone.is_none_or(|c| c.iter().all(|n| sight.dot(*n) >= clear))
 }
 
 /// Whether segment `s` has a point in the closed triangle `(p, qa, qb)` (counter-clockwise)
