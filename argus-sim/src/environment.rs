@@ -15,14 +15,18 @@
 //! so a plan's positioning tolerance is put to the test. Every draw comes from one ChaCha8
 //! stream of [`Environment::seed`]: the same seed gives the same flight.
 
-use crate::mission::CLEARANCE_M;
+use crate::mission::{CLEARANCE_M, PAD_SPACING_M};
+use crate::setpoint::KEEP_OUT_M;
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 /// How many standard deviations of the GNSS error the drones keep from walls, roofs and people
 /// on top of their clearance (and `argus simulate`'s cameras on top of their standoff).
 pub const GNSS_SIGMAS: f64 = 4.0;
-use rand_chacha::ChaCha8Rng;
+
+/// What pads keep beyond the keep-out of landed drones, m ([`Environment::pad_spacing_m`]).
+const PAD_MARGIN_M: f64 = 0.3;
 
 /// The disturbances of a simulated flight. [`Environment::CALM`] (the default) is a perfect
 /// state estimate in still air.
@@ -103,6 +107,20 @@ impl Environment {
     /// ```
     pub fn relative_error_m(&self) -> f64 {
         3.0 * std::f64::consts::SQRT_2 * self.shares().0 * self.gnss_sigma_m
+    }
+
+    /// How far apart the take-off pads are, m: [`PAD_SPACING_M`], or wider where the
+    /// estimates' [relative error](Self::relative_error_m) could put a drone landing on its pad
+    /// within the [`KEEP_OUT_M`] (widened by that error) a flying drone keeps from a landed
+    /// neighbour, as both the landing drone's and the neighbour's estimates may be off by it.
+    ///
+    /// ```
+    /// use argus_sim::{mission::PAD_SPACING_M, Environment};
+    /// assert_eq!(Environment::CALM.pad_spacing_m(), PAD_SPACING_M);
+    /// assert!(Environment::gnss(0.5).pad_spacing_m() > 2.0);
+    /// ```
+    pub fn pad_spacing_m(&self) -> f64 {
+        PAD_SPACING_M.max(KEEP_OUT_M + 2.0 * self.relative_error_m() + PAD_MARGIN_M)
     }
 
     /// The clearance transits keep from walls, roofs and people: [`CLEARANCE_M`] plus four

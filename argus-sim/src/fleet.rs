@@ -2,7 +2,7 @@
 //! handing configurations over to the drones at each replan of a watch.
 
 use crate::controller::Setpoint;
-use crate::mission::{cameras_in, pad, Leg, MissionError, Task};
+use crate::mission::{cameras_in, Leg, MissionError, Task};
 use crate::simulate::{Checker, Event, Phase, Replan, SimOptions, SimReport};
 use crate::surveil::{choose, offers, tasks_to, travel, Offer, KEEP_M};
 use argus_core::file::{Plan, SetSystem};
@@ -36,7 +36,7 @@ impl Fleet<'_> {
             scenario,
             plan,
             drone: layers[j],
-            home: pad(o.depot, j),
+            home: o.pads().of(j),
             altitude: o.altitude,
             dwell_s: o.dwell_s,
             clearance_m: o.environment.clearance_m(),

@@ -15,7 +15,8 @@ pub const CLEARANCE_M: f64 = 1.0;
 /// transits of two drones never share an altitude.
 pub const LAYER_M: f64 = 1.0;
 
-/// Spacing of the take-off pads: drone k starts `k · PAD_SPACING_M` east of the depot, m.
+/// Least spacing of the take-off pads, m: with a perfect estimate drone k starts
+/// `k · PAD_SPACING_M` east of the depot ([`Pads`]).
 pub const PAD_SPACING_M: f64 = 1.5;
 
 /// One thing a drone does.
@@ -58,6 +59,29 @@ pub enum MissionError {
     /// The plan has no routes.
     #[error("the plan has no routes: plan with a fleet (--drones K) first")]
     NoRoutes,
+    /// A take-off pad lies too close to an obstacle or a target for the drones' clearance.
+    #[error(
+        "fleet.depot: d{drone}'s pad at ({:.1}, {:.1}) is {distance:.2} m from {what}; the drones \
+         keep {clearance:.2} m from everything (1 m and four standard deviations of the GNSS \
+         error): move the depot (pads are \
+         {spacing:.2} m apart, eastwards)",
+        pad[0],
+        pad[1]
+    )]
+    Pad {
+        /// The drone, from 1.
+        drone: usize,
+        /// Where its pad is.
+        pad: [f64; 2],
+        /// What is too close: `obstacle ID` or `target ID`.
+        what: String,
+        /// How far it is, m.
+        distance: f64,
+        /// The clearance the drones keep, m.
+        clearance: f64,
+        /// The pads' spacing, m.
+        spacing: f64,
+    },
     /// A replan failed.
     #[error("replanning at {t:.1} s: {message}")]
     Replan {
@@ -68,16 +92,91 @@ pub enum MissionError {
     },
 }
 
-/// The pad of drone `k`.
-pub fn pad(depot: DVec3, k: usize) -> DVec3 {
-    depot + DVec3::X * (PAD_SPACING_M * k as f64)
+/// Where the drones take off and land: drone k's pad is `k · spacing_m` east of the depot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pads {
+    /// The first drone's pad, m.
+    pub depot: DVec3,
+    /// How far apart neighbouring pads are, m.
+    pub spacing_m: f64,
+}
+
+impl Pads {
+    /// Pads [`PAD_SPACING_M`] apart from `depot` on.
+    pub fn new(depot: DVec3) -> Self {
+        Pads {
+            depot,
+            spacing_m: PAD_SPACING_M,
+        }
+    }
+
+    /// The pad of drone `k`.
+    pub fn of(&self, k: usize) -> DVec3 {
+        self.depot + DVec3::X * (self.spacing_m * k as f64)
+    }
+
+    /// Check that the pads of `drones` drones keep `clearance` metres from every obstacle and
+    /// target: a drone taking off or landing drifts as far as its navigation error, beside
+    /// whatever stands next to its pad.
+    ///
+    /// ```
+    /// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+    /// use glam::DVec3;
+    /// use argus_sim::mission::{MissionError, Pads};
+    /// assert!(Pads::new(DVec3::ZERO).check(&s, 3, 3.0).is_ok());
+    /// // Beside building5's south-west wall, 1.6 m away.
+    /// let e = Pads::new(DVec3::new(50.0, 50.0, 0.0)).check(&s, 3, 3.0).unwrap_err();
+    /// assert!(matches!(e, MissionError::Pad { drone: 1, .. }), "{e}");
+    /// ```
+    pub fn check(
+        &self,
+        scenario: &Scenario,
+        drones: usize,
+        clearance: f64,
+    ) -> Result<(), MissionError> {
+        for k in 0..drones {
+            let p = self.of(k).truncate();
+            let obstacles = scenario.obstacles.iter().flat_map(|o| {
+                let within = o.closed && inside(&o.points, p);
+                o.edges().map(move |e| {
+                    let d = if within {
+                        0.0
+                    } else {
+                        point_segment_distance(p, &e)
+                    };
+                    (d, format!("obstacle {}", o.id))
+                })
+            });
+            let targets = scenario.targets.iter().map(|t| {
+                (
+                    point_segment_distance(p, &t.segment()),
+                    format!("target {}", t.id),
+                )
+            });
+            if let Some((distance, what)) = obstacles
+                .chain(targets)
+                .filter(|(d, _)| *d < clearance)
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+            {
+                return Err(MissionError::Pad {
+                    drone: k + 1,
+                    pad: p.to_array(),
+                    what,
+                    distance,
+                    clearance,
+                    spacing: self.spacing_m,
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The tasks of every drone of `plan.routes`, in order. Cameras of 2D plans fly at `altitude`.
 pub fn missions(
     scenario: &Scenario,
     plan: &Plan,
-    depot: DVec3,
+    pads: Pads,
     altitude: f64,
     dwell_s: f64,
     clearance_m: f64,
@@ -96,12 +195,12 @@ pub fn missions(
                 scenario,
                 plan,
                 drone: layers[k],
-                home: pad(depot, k),
+                home: pads.of(k),
                 altitude,
                 dwell_s,
                 clearance_m,
             };
-            leg.tasks(pad(depot, k), &cameras)
+            leg.tasks(pads.of(k), &cameras)
         })
         .collect()
 }

@@ -6,7 +6,7 @@
 use crate::controller::{control, Gains, Setpoint, State};
 use crate::environment::{Disturbances, Environment};
 use crate::fleet::Fleet;
-use crate::mission::{homeward, missions, pad, MissionError, Task};
+use crate::mission::{homeward, missions, MissionError, Pads, Task};
 use crate::setpoint::{approach, separate, LANDING_MPS};
 use crate::surveil::{Offer, Surveillance};
 use crate::vehicle::Vehicle;
@@ -39,7 +39,8 @@ pub struct SimOptions {
     pub altitude: f64,
     /// Hold time at each camera before the shot, s.
     pub dwell_s: f64,
-    /// Take-off point (drone k's pad is `k · 1.5 m` east of it).
+    /// Take-off point: drone k's pad is `k` [`Environment::pad_spacing_m`] east of it
+    /// ([`SimOptions::pads`]).
     pub depot: DVec3,
     /// Drones to remove during the run: (drone index, time in s). The others take over its
     /// viewpoints not yet captured.
@@ -75,6 +76,17 @@ impl Default for SimOptions {
     }
 }
 
+impl SimOptions {
+    /// The take-off pads: from the depot eastwards, as far apart as the environment's
+    /// navigation error needs ([`Environment::pad_spacing_m`]).
+    pub fn pads(&self) -> Pads {
+        Pads {
+            depot: self.depot,
+            spacing_m: self.environment.pad_spacing_m(),
+        }
+    }
+}
+
 /// Where a drone really is, beside the [`State`] it flies on.
 #[derive(Debug, Clone, Copy)]
 struct Truth {
@@ -87,6 +99,20 @@ struct Truth {
 /// How far a drone flying in wind may lag its setpoint along a path before the setpoint waits
 /// for it, m.
 const MAX_LAG_M: f64 = 1.0;
+
+/// How far off its path a setpoint may be before a flight task puts it back on, m.
+const ON_PATH_M: f64 = 1e-3;
+
+/// The point of the segment `a`–`b` nearest to `p`.
+fn closest_on_segment(a: DVec3, b: DVec3, p: DVec3) -> DVec3 {
+    let ab = b - a;
+    let t = if ab.length_squared() > 0.0 {
+        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    a + ab * t
+}
 
 /// The largest position-error integral of the integral action, m·s: a bound against wind-up.
 const INTEGRAL_LIMIT_M_S: f64 = 5.0;
@@ -390,7 +416,7 @@ pub fn simulate_with_progress(
     let tasks = missions(
         scenario,
         plan,
-        o.depot,
+        o.pads(),
         o.altitude,
         o.dwell_s,
         o.environment.clearance_m(),
@@ -455,6 +481,8 @@ fn run(
     o: &SimOptions,
     mut progress: impl FnMut(Progress),
 ) -> Result<SimReport, MissionError> {
+    o.pads()
+        .check(scenario, tasks.len(), o.environment.clearance_m())?;
     let v = &o.vehicle;
     let dt = 1.0 / o.rate_hz;
     let mut world = PhysicsWorld::new();
@@ -492,7 +520,7 @@ fn run(
     let drones: Vec<(RigidBodyHandle, ColliderHandle)> = (0..n)
         .map(|k| {
             let body = RigidBodyBuilder::dynamic()
-                .translation(pad(o.depot, k) + DVec3::Z * v.radius_m)
+                .translation(o.pads().of(k) + DVec3::Z * v.radius_m)
                 .additional_mass_properties(MassProperties::new(
                     Vector::ZERO,
                     v.mass_kg,
@@ -517,7 +545,7 @@ fn run(
     let mut energy = vec![0.0; n];
     let mut setpoints: Vec<Setpoint> = (0..n)
         .map(|k| Setpoint {
-            position: pad(o.depot, k) + DVec3::Z * v.radius_m,
+            position: o.pads().of(k) + DVec3::Z * v.radius_m,
             velocity: DVec3::ZERO,
             yaw: 0.0,
         })
@@ -594,7 +622,7 @@ fn run(
                 *ended = true;
                 for k in 0..n {
                     if matches!(phase[k], Phase::Task { .. }) {
-                        let home = pad(o.depot, k);
+                        let home = o.pads().of(k);
                         let from = setpoints[k].position;
                         let clearance = o.environment.clearance_m();
                         tasks[k] = homeward(&now, from, home, o.altitude, (k, n), clearance)?;
@@ -891,11 +919,22 @@ fn advance(
                 match task {
                     Task::Fly(points) => {
                         let goal = points[leg];
+                        // Back onto the path between its points, which is what was checked
+                        // clear: keeping flying drones apart may have set the setpoint aside
+                        // for a step, and the way on from there is not.
+                        if leg > 0 {
+                            let on_path = closest_on_segment(points[leg - 1], goal, sp.position);
+                            if on_path.distance(sp.position) > ON_PATH_M {
+                                sp.position = on_path;
+                            }
+                        }
                         // In wind, the setpoint waits for a drone that lags it (a headwind
                         // beyond what the tilt can hold), so that it never cuts a corner of
-                        // its path.
+                        // its path. It waits without feed-forward, which would otherwise hold
+                        // the drone where it is, short of the setpoint.
                         if o.environment.windy() && state.position.distance(sp.position) > MAX_LAG_M
                         {
+                            sp.velocity = DVec3::ZERO;
                             return;
                         }
                         if !approach(sp, goal, o.speed_mps, dt) {
@@ -1003,20 +1042,30 @@ fn advance(
                         return;
                     }
                     Task::Land => {
-                        let ground = pad(o.depot, k) + DVec3::Z * o.vehicle.radius_m;
+                        let ground = o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
                         if leg == 0 {
                             sp.position = state.position.truncate().extend(sp.position.z);
                             *phase = Phase::Task { i, since, leg: 1 };
                             return;
                         }
-                        if !approach(sp, ground, LANDING_MPS, dt) {
-                            return;
-                        }
-                        // Touch-down is sensed (thrust against the ground), not estimated.
-                        if actual.position.z < ground.z + 0.05 && actual.velocity.length() < 0.1 {
+                        // Touch-down is sensed (the ground stops the descent), not estimated:
+                        // the motors stop however far the estimate has drifted, and however the
+                        // wind slides the drone along the ground.
+                        if actual.position.z < ground.z + 0.05 && actual.velocity.z.abs() < 0.1 {
                             event(report, "land", format!("d{} lands", k + 1));
                             *phase = Phase::Done;
+                            return;
                         }
+                        if leg == 1 {
+                            if approach(sp, ground, LANDING_MPS, dt) {
+                                *phase = Phase::Task { i, since, leg: 2 };
+                            }
+                            return;
+                        }
+                        // At the estimated ground and not down yet, the estimate reads high:
+                        // descend on until the ground is felt, as a land detector does.
+                        sp.velocity = DVec3::NEG_Z * LANDING_MPS;
+                        sp.position += sp.velocity * dt;
                         return;
                     }
                 }

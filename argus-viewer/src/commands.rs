@@ -577,6 +577,17 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
     }
 }
 
+/// A mission that cannot be flown: exit code 2; a pad too near something is the scenario's
+/// `fleet.depot`, and is said with the file's name.
+fn mission_error(scenario: &Path, e: argus_sim::mission::MissionError) -> CliError {
+    match e {
+        argus_sim::mission::MissionError::Pad { .. } => {
+            CliError::input(format!("{}: {e}", scenario.display()))
+        }
+        e => CliError::input(e),
+    }
+}
+
 /// A progress bar on stderr (indicatif draws it only on a terminal).
 fn sim_bar(template: &str) -> ProgressBar {
     ProgressBar::new(1).with_style(
@@ -630,7 +641,7 @@ fn fly_routes(
         bar.set_position(p.captures as u64);
         bar.set_message(format!("{:.0} s", p.t));
     })
-    .map_err(CliError::input)?;
+    .map_err(|e| mission_error(&args.scenario, e))?;
     bar.finish_and_clear();
     let wall = flown.elapsed().as_secs_f64();
     let mut out = Output {
@@ -705,7 +716,7 @@ fn watch(
         bar.set_position(p.t.min(until_s) as u64);
         bar.set_message(format!("{} of {targets} targets covered", p.covered));
     })
-    .map_err(CliError::input)?;
+    .map_err(|e| mission_error(&args.scenario, e))?;
     bar.finish_and_clear();
     let wall = flown.elapsed().as_secs_f64();
     let mut out = Output {

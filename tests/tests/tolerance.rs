@@ -143,3 +143,60 @@ fn a_tolerant_plan_survives_gnss_error_and_wind_in_the_simulation() {
     let (_, err) = fly("0");
     assert!(!err.contains("actual poses): 40 of 40"), "{err}");
 }
+
+/// plaza-3d with its depot (`fleet.depot`) at `depot`, written into `dir`.
+fn plaza_with_depot(dir: &std::path::Path, depot: [f64; 3]) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(dataset("plaza-3d.json")).unwrap();
+    let mut s: serde_json::Value = serde_json::from_str(&text).unwrap();
+    s["fleet"] = serde_json::json!({"drones": 3, "depot": depot, "speed_mps": 4, "dwell_s": 1});
+    let path = dir.join("plaza-depot.json");
+    std::fs::write(&path, serde_json::to_string(&s).unwrap()).unwrap();
+    path
+}
+
+/// Taking off from and landing among the buildings through GNSS error and wind: the pads are
+/// spaced for the error, a drone whose estimate reads high still lands (the ground is felt,
+/// not estimated), a drone held back by its lag does not float short of its setpoint, and
+/// setpoints set aside to keep drones apart go back onto the path that was checked clear. Noise
+/// seed 3 from a depot at (60, 48) once ended with a drone hovering until the time ran out, and
+/// from (65, 50) with a drone cutting into building1.
+#[test]
+fn a_fleet_based_in_the_plaza_flies_through_gnss_error_and_wind_without_touching_anything() {
+    let dir = tempfile::tempdir().unwrap();
+    for depot in [[60.0, 48.0, 0.0], [65.0, 50.0, 0.0]] {
+        let scenario = plaza_with_depot(dir.path(), depot);
+        let (code, _, err) = parts(&argus([
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--gnss",
+            "0.5",
+            "--wind",
+            "5,0,1.5",
+            "--noise-seed",
+            "3",
+            "--tolerance",
+            "1.5,3,0.75",
+        ]));
+        assert_eq!(code, 0, "{depot:?}: {err}");
+        assert!(err.contains("collisions: 0;"), "{depot:?}: {err}");
+        assert!(!err.contains("time ran out"), "{depot:?}: {err}");
+        assert!(err.contains("actual poses): 40 of 40"), "{depot:?}: {err}");
+    }
+}
+
+/// A depot whose pads stand closer to a wall or a person than the drones' clearance (1 m and
+/// four σ of the GNSS error) is refused with exit code 2, naming the field and what is too near.
+#[test]
+fn a_depot_beside_a_building_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = plaza_with_depot(dir.path(), [50.0, 50.0, 0.0]);
+    let (code, _, err) = parts(&argus([
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--gnss",
+        "0.5",
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("fleet.depot"), "{err}");
+    assert!(err.contains("obstacle building5"), "{err}");
+}
