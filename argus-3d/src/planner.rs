@@ -59,7 +59,7 @@ impl Default for Options {
             timings: false,
             margin: Margin::default(),
             standoff_m: 1.0,
-            selector: Selector::Greedy,
+            selector: Selector::default(),
         }
     }
 }
@@ -276,7 +276,7 @@ fn plan_impl(
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
         method: match options.selector {
-            Selector::Greedy => METHOD,
+            Selector::Greedy | Selector::NearOptimal => METHOD,
             Selector::Exact { .. } => METHOD_EXACT,
         }
         .to_string(),

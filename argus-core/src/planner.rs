@@ -5,7 +5,7 @@ use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensi
 use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlanTolerance, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::{PoseTolerance, Scenario};
-use crate::set_cover::{exact, greedy, CandidateSet};
+use crate::set_cover::{exact, greedy, near_optimal, CandidateSet, Effort};
 use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
 
 mod swept;
@@ -88,6 +88,9 @@ pub struct PlanOptions {
     /// `exact`: stop the integer program after this many seconds (the plan then says
     /// `optimal: false`); `None` waits for the proof.
     pub time_limit: Option<f64>,
+    /// How the cover is chosen from the configurations (default [`Selector::NearOptimal`]);
+    /// [`Method::Exact`] always solves the integer program.
+    pub selector: Selector,
 }
 
 impl Default for PlanOptions {
@@ -100,6 +103,7 @@ impl Default for PlanOptions {
             heading: HeadingRule::F1,
             timings: false,
             time_limit: None,
+            selector: Selector::default(),
         }
     }
 }
@@ -280,11 +284,11 @@ pub fn plan_with(
             return Ok((plan, Trace::default()));
         }
     };
-    let selector = match options.method {
-        Method::Exact => Selector::Exact {
+    let selector = match (options.method, options.selector) {
+        (Method::Exact, _) | (_, Selector::Exact { .. }) => Selector::Exact {
             time_limit: options.time_limit,
         },
-        _ => Selector::Greedy,
+        (_, selector) => selector,
     };
     let (mut plan, trace) = select_with(
         scenario,
@@ -304,8 +308,12 @@ pub fn plan_with(
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Selector {
     /// Greedy set cover with the deviation tie-break (paper §6.3).
-    #[default]
     Greedy,
+    /// The default: Lagrangian relaxation and local search from greedy
+    /// ([`crate::set_cover::near_optimal`]), with a lower bound; never more sets than greedy.
+    /// Its effort is counted in steps, so the plan is the same on any machine.
+    #[default]
+    NearOptimal,
     /// The optimum cover ([`crate::set_cover::exact`]), within a time limit in seconds.
     Exact {
         /// Seconds; `None` waits for the proof.
@@ -319,7 +327,8 @@ pub type Selection = (Vec<usize>, Option<usize>, Option<bool>);
 
 impl Selector {
     /// Choose from `sets` over `universe` elements: `greedy()` for [`Selector::Greedy`] (each
-    /// planner has its own), the integer program for [`Selector::Exact`].
+    /// planner has its own), the Lagrangian search for [`Selector::NearOptimal`] (or `greedy()`'s
+    /// cover where that has fewer sets), the integer program for [`Selector::Exact`].
     ///
     /// ```
     /// use argus_core::planner::Selector;
@@ -330,6 +339,8 @@ impl Selector {
     /// assert_eq!((chosen.len(), bound, optimal), (2, Some(2), Some(true)));
     /// let (chosen, bound, _) = Selector::Greedy.choose(3, &sets, || greedy(3, &sets)).unwrap();
     /// assert_eq!((chosen.len(), bound), (2, None));
+    /// let near = Selector::NearOptimal.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// assert_eq!((near.0.len(), near.1, near.2), (2, Some(2), Some(true)));
     /// ```
     pub fn choose(
         self,
@@ -339,6 +350,17 @@ impl Selector {
     ) -> Result<Selection, PlanError> {
         match self {
             Selector::Greedy => Ok((greedy(), None, None)),
+            Selector::NearOptimal => {
+                let near = near_optimal(universe, sets, Effort::default());
+                let plain = greedy();
+                let chosen = if plain.len() < near.chosen.len() {
+                    plain
+                } else {
+                    near.chosen
+                };
+                let optimal = chosen.len() <= near.lower_bound;
+                Ok((chosen, Some(near.lower_bound), Some(optimal)))
+            }
             Selector::Exact { time_limit } => {
                 let best = exact(universe, sets, time_limit)
                     .map_err(|e| PlanError::Solver(e.to_string()))?;

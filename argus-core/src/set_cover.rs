@@ -11,8 +11,11 @@
 //! choices made redundant (which only lowers the count, so the bound still holds).
 
 mod exact;
+mod lagrangian;
+mod local_search;
 
 pub use exact::{exact, ExactCover, ExactError, SOLVER};
+pub use lagrangian::{near_optimal, Cover, Effort};
 
 use crate::order;
 

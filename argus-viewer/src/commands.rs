@@ -144,18 +144,26 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         fleet_summary = crate::fleet::route_plan(&scenario, &mut plan, &f, args.seed)?;
     }
     let json = to_json(&plan);
-    let bound = match (plan.stats.lower_bound, plan.stats.optimal) {
-        (Some(lb), Some(true)) => format!("; proven optimal (LP bound {lb}, {SOLVER})"),
-        (Some(lb), _) => {
-            format!("; not proven optimal in the time limit (LP bound {lb}, {SOLVER})")
+    let drones = match (plan.stats.lower_bound, plan.stats.optimal) {
+        (Some(lb), Some(true)) => format!(
+            "{} drones (lower bound {lb}: proven optimal)",
+            plan.cameras.len()
+        ),
+        (Some(lb), _) => format!("{} drones (lower bound {lb})", plan.cameras.len()),
+        _ => format!("{} drones", plan.cameras.len()),
+    };
+    let solver = if exact_selection(args) {
+        match plan.stats.optimal {
+            Some(false) => format!("; {SOLVER}, stopped by the time limit"),
+            _ => format!("; {SOLVER}"),
         }
-        _ => String::new(),
+    } else {
+        String::new()
     };
     let mut out = Output {
         stderr: format!(
-            "{}: {} drones for {} targets ({} uncoverable); {} candidates, {} configurations; {:.1} ms{bound}\n",
+            "{}: {drones} for {} targets ({} uncoverable); {} candidates, {} configurations; {:.1} ms{solver}\n",
             plan.method,
-            plan.cameras.len(),
             scenario.targets.len(),
             plan.uncoverable.len(),
             plan.stats.candidates,
@@ -195,6 +203,15 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
     Ok(out)
 }
 
+/// Whether `argus plan` solves the integer program: `--method exact`, `slice-exact` or
+/// `--selection exact`.
+fn exact_selection(args: &PlanArgs) -> bool {
+    matches!(
+        args.planner,
+        Planner::Flat(Method::Exact) | Planner::Slice { exact: true }
+    ) || matches!(args.options.selector, Selector::Exact { .. })
+}
+
 /// Plan `scenario` with `planner` (`Auto`: slice for 3D scenarios, else BCPF): the plan, and
 /// the 2D planners' trace for the recording. The 3D planner reads `eps_a`, `eps_r`,
 /// `timings` and (`slice-exact`) `time_limit` of `options`, and `standoff` (its default when
@@ -213,11 +230,13 @@ fn run_planner(
             eps_r: options.eps_r,
             timings: options.timings,
             standoff_m: standoff.unwrap_or(defaults.standoff_m),
-            selector: match planner {
-                Planner::Slice { exact: true } => Selector::Exact {
-                    time_limit: options.time_limit,
-                },
-                _ => Selector::Greedy,
+            selector: match (planner, options.selector) {
+                (Planner::Slice { exact: true }, _) | (_, Selector::Exact { .. }) => {
+                    Selector::Exact {
+                        time_limit: options.time_limit,
+                    }
+                }
+                (_, selector) => selector,
             },
             ..defaults
         };

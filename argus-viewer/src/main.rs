@@ -3,6 +3,7 @@
 use argus_3d::generate::PlazaOptions;
 use argus_core::generate::GenerateOptions;
 use argus_core::model::{Altitudes, PoseTolerance};
+use argus_core::planner::Selector;
 use argus_core::sweep::HeadingRule;
 use argus_core::{Method, PlanOptions};
 use argus_mtsp::{Distance, Objective, SolveOptions, StopBounds};
@@ -88,6 +89,12 @@ enum Command {
         /// whether it is proven optimal (stats.optimal) [default: no limit].
         #[arg(long, value_name = "S")]
         time_limit: Option<f64>,
+        /// How the cameras are chosen from the configurations: near-optimal (Lagrangian
+        /// relaxation and local search from greedy, with a lower bound on the fewest cameras:
+        /// stats.lower_bound, stats.optimal), greedy (the paper's §6.3) or exact (the integer
+        /// program, as --method exact and slice-exact do, over this method's configurations).
+        #[arg(long, default_value = "near-optimal", value_parser = parse_selection)]
+        selection: Selector,
         /// Also write the configurations the cameras were selected from, as JSON
         /// ({"targets": [...], "configurations": [{"position", "heading_deg", "covers"}]}).
         #[arg(long, value_name = "FILE")]
@@ -410,6 +417,18 @@ fn parse_heading(s: &str) -> Result<HeadingRule, String> {
     s.parse()
 }
 
+fn parse_selection(s: &str) -> Result<Selector, String> {
+    match s {
+        "near-optimal" => Ok(Selector::NearOptimal),
+        "greedy" => Ok(Selector::Greedy),
+        // The time limit is --time-limit's, set by the planner.
+        "exact" => Ok(Selector::Exact { time_limit: None }),
+        other => Err(format!(
+            "unknown selection \"{other}\"; expected one of: near-optimal, greedy, exact"
+        )),
+    }
+}
+
 fn parse_method(s: &str) -> Result<Planner, String> {
     match s {
         "slice" => Ok(Planner::Slice { exact: false }),
@@ -482,6 +501,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
             output,
             timings,
             time_limit,
+            selection,
             dump_set_system,
             drones,
             objective,
@@ -502,6 +522,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
                 heading,
                 timings,
                 time_limit,
+                selector: selection,
             },
             output,
             dump_set_system,

@@ -1,0 +1,631 @@
+//! Near-optimal set cover with a certificate (beyond the paper): Lagrangian relaxation for a
+//! lower bound and for covers, then local search, on each independent part of the set system.
+//!
+//! **Lower bound.** For multipliers `λ_e ≥ 0` on the elements, the Lagrangian relaxation of
+//! `min Σ x_s s.t. Σ_{s∋e} x_s ≥ 1, x ∈ {0,1}` is
+//! `L(λ) = Σ_e λ_e + Σ_s min(0, 1 − Σ_{e∈s} λ_e)`: every cover `x` has
+//! `Σ_s x_s ≥ Σ_s x_s (1 − Σ_{e∈s} λ_e) + Σ_e λ_e ≥ L(λ)`, since each element is covered at
+//! least once. So `⌈L(λ)⌉` (less a 10⁻⁶ guard against rounding) bounds every cover from below,
+//! whatever `λ`; subgradient optimisation (Held, Wolfe and Crowder 1974; the step rule of
+//! Beasley 1990) pushes `λ` up towards the LP bound.
+//!
+//! **Covers.** Every few subgradient steps the reduced costs `1 − Σ_{e∈s} λ_e` propose a cover
+//! (the sets of negative reduced cost, completed for each element still open by its holder of
+//! the least reduced cost, redundant sets dropped), beside the plain greedy one. The best cover
+//! then goes through local search: every pair of chosen sets whose own elements (those no
+//! other chosen set covers) one unchosen set holds is replaced by that set, until no pair is.
+//!
+//! **Parts.** Sets that share no element, directly or through others, are independent: each
+//! connected part is solved on its own (in parallel), and the bounds add up.
+//!
+//! **Determinism.** The effort is counted in subgradient steps, never in seconds, and each part
+//! is solved by one thread in a fixed order: the same sets give the same cover on any machine,
+//! whatever the thread count.
+
+use super::local_search::row_weighting;
+use super::{greedy, CandidateSet};
+use rayon::prelude::*;
+
+/// How much work [`near_optimal`] may do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Effort {
+    /// Subgradient steps per part, at most.
+    pub steps: usize,
+    /// Steps between two covers proposed by the multipliers.
+    pub heuristic_every: usize,
+    /// Steps of the row-weighting local search per part, at most.
+    pub search_steps: usize,
+}
+
+impl Default for Effort {
+    fn default() -> Self {
+        Effort {
+            steps: 1500,
+            heuristic_every: 5,
+            search_steps: 20_000,
+        }
+    }
+}
+
+/// A cover with its certificate.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Cover {
+    /// Indices of the chosen sets, in greedy order among themselves.
+    pub chosen: Vec<usize>,
+    /// A valid lower bound on the number of sets of any cover of the coverable elements.
+    pub lower_bound: usize,
+    /// Whether `chosen` meets the bound, and so is proven optimal.
+    pub optimal: bool,
+}
+
+/// A cover of every coverable element of `0..universe` with as few sets as `effort` finds,
+/// and a lower bound on the fewest; costs break ties.
+///
+/// ```
+/// use argus_core::set_cover::{greedy, near_optimal, CandidateSet, Effort};
+/// // Greedy takes the 8-element set first and then needs two more; two sets suffice.
+/// let sets = [
+///     CandidateSet { elements: &[0, 1, 2, 3, 4, 5], cost: 0.0 },
+///     CandidateSet { elements: &[6, 7, 8, 9, 10, 11], cost: 0.0 },
+///     CandidateSet { elements: &[0, 1, 2, 3, 6, 7, 8, 9], cost: 0.0 },
+///     CandidateSet { elements: &[4, 5, 10], cost: 0.0 },
+/// ];
+/// assert_eq!(greedy(12, &sets).len(), 3);
+/// let best = near_optimal(12, &sets, Effort::default());
+/// assert_eq!(best.chosen.len(), 2);
+/// assert!(best.optimal && best.lower_bound == 2);
+/// ```
+pub fn near_optimal(universe: usize, sets: &[CandidateSet<'_>], effort: Effort) -> Cover {
+    let parts = parts(universe, sets);
+    let solved: Vec<(Vec<usize>, usize, bool)> = parts
+        .par_iter()
+        .map(|part| {
+            // A set inside another is never needed: the part keeps the others.
+            let kept = undominated(sets, &part.sets, universe);
+            let local: Vec<CandidateSet<'_>> = kept.iter().map(|&s| sets[s]).collect();
+            let (chosen, bound, optimal) = solve_part(&local, &part.elements, effort);
+            let chosen = chosen.into_iter().map(|k| kept[k]).collect();
+            (chosen, bound, optimal)
+        })
+        .collect();
+    let lower_bound = solved.iter().map(|s| s.1).sum();
+    let optimal = solved.iter().all(|s| s.2);
+    let chosen: Vec<usize> = solved.into_iter().flat_map(|s| s.0).collect();
+    // Greedy order among the chosen: the set covering the most first, as greedy lists them.
+    let subset: Vec<CandidateSet<'_>> = chosen.iter().map(|&k| sets[k]).collect();
+    let chosen = greedy(universe, &subset)
+        .into_iter()
+        .map(|g| chosen[g])
+        .collect();
+    Cover {
+        chosen,
+        lower_bound,
+        optimal,
+    }
+}
+
+/// One connected part of a set system: its sets (ascending) and its elements (ascending).
+struct Part {
+    sets: Vec<usize>,
+    elements: Vec<u32>,
+}
+
+/// The connected parts of the set system (sets joined through shared elements), in the order
+/// of their first set; empty sets belong to none.
+fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
+    // Union-find over the sets; each element joins its holders through its first holder.
+    let mut parent: Vec<usize> = (0..sets.len()).collect();
+    fn find(parent: &mut [usize], mut x: usize) -> usize {
+        while parent[x] != x {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        x
+    }
+    let mut first = vec![usize::MAX; universe];
+    for (s, set) in sets.iter().enumerate() {
+        for &e in set.elements {
+            let f = &mut first[e as usize];
+            if *f == usize::MAX {
+                *f = s;
+            } else {
+                let (a, b) = (find(&mut parent, *f), find(&mut parent, s));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+    }
+    let mut index = vec![usize::MAX; sets.len()];
+    let mut parts: Vec<Part> = Vec::new();
+    for (s, set) in sets.iter().enumerate() {
+        if set.elements.is_empty() {
+            continue;
+        }
+        let root = find(&mut parent, s);
+        if index[root] == usize::MAX {
+            index[root] = parts.len();
+            parts.push(Part {
+                sets: Vec::new(),
+                elements: Vec::new(),
+            });
+        }
+        parts[index[root]].sets.push(s);
+    }
+    for (e, &f) in first.iter().enumerate() {
+        if f != usize::MAX {
+            let root = find(&mut parent, f);
+            parts[index[root]].elements.push(e as u32);
+        }
+    }
+    parts
+}
+
+/// Of `among` (ascending), the sets not inside another one (of equal sets the cheapest, then
+/// the first), ascending. Each set is compared only with the kept sets holding its first
+/// element, largest first.
+fn undominated(sets: &[CandidateSet<'_>], among: &[usize], universe: usize) -> Vec<usize> {
+    let mut order = among.to_vec();
+    order.sort_by(|&a, &b| {
+        sets[b]
+            .elements
+            .len()
+            .cmp(&sets[a].elements.len())
+            .then(sets[a].cost.total_cmp(&sets[b].cost))
+            .then(a.cmp(&b))
+    });
+    let sorted = |s: usize| -> Vec<u32> {
+        let mut e = sets[s].elements.to_vec();
+        e.sort_unstable();
+        e
+    };
+    // Per element, the kept sets holding it (as indices into `elements`).
+    let mut holding: Vec<Vec<u32>> = vec![Vec::new(); universe];
+    let mut elements: Vec<Vec<u32>> = Vec::new();
+    let mut kept = Vec::new();
+    for s in order {
+        let mine = sorted(s);
+        let inside = holding[mine[0] as usize].iter().any(|&k| {
+            let big = &elements[k as usize];
+            mine.iter().all(|e| big.binary_search(e).is_ok())
+        });
+        if inside {
+            continue;
+        }
+        for &e in &mine {
+            holding[e as usize].push(elements.len() as u32);
+        }
+        elements.push(mine);
+        kept.push(s);
+    }
+    kept.sort_unstable();
+    kept
+}
+
+/// The sets of one part as compressed rows over local element indices.
+pub(super) struct System {
+    /// Set `s` holds `elements[start[s]..start[s + 1]]`.
+    start: Vec<usize>,
+    elements: Vec<u32>,
+    /// Element `e` is held by `holders[hstart[e]..hstart[e + 1]]`.
+    hstart: Vec<usize>,
+    holders: Vec<u32>,
+    cost: Vec<f64>,
+}
+
+impl System {
+    fn new(sets: &[CandidateSet<'_>], elements: &[u32]) -> System {
+        let local = |e: u32| elements.binary_search(&e).expect("an element of the part") as u32;
+        let mut start = vec![0];
+        let mut flat = Vec::new();
+        for s in sets {
+            let from = flat.len();
+            flat.extend(s.elements.iter().map(|&e| local(e)));
+            // Sorted, for membership by binary search.
+            flat[from..].sort_unstable();
+            start.push(flat.len());
+        }
+        let m = elements.len();
+        let mut hstart = vec![0usize; m + 1];
+        for &e in &flat {
+            hstart[e as usize + 1] += 1;
+        }
+        for e in 0..m {
+            hstart[e + 1] += hstart[e];
+        }
+        let mut holders = vec![0u32; flat.len()];
+        let mut next = hstart.clone();
+        for s in 0..sets.len() {
+            for &e in &flat[start[s]..start[s + 1]] {
+                holders[next[e as usize]] = s as u32;
+                next[e as usize] += 1;
+            }
+        }
+        System {
+            start,
+            elements: flat,
+            hstart,
+            holders,
+            cost: sets.iter().map(|s| s.cost).collect(),
+        }
+    }
+
+    pub(super) fn sets(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    pub(super) fn len(&self) -> usize {
+        self.hstart.len() - 1
+    }
+
+    pub(super) fn of(&self, s: usize) -> &[u32] {
+        &self.elements[self.start[s]..self.start[s + 1]]
+    }
+
+    pub(super) fn holding(&self, e: usize) -> &[u32] {
+        &self.holders[self.hstart[e]..self.hstart[e + 1]]
+    }
+}
+
+/// Guard subtracted from the Lagrangian value before rounding it up to a bound.
+const BOUND_GUARD: f64 = 1e-6;
+
+/// Solve one part: its chosen sets (local indices), its lower bound, whether proven.
+fn solve_part(
+    sets: &[CandidateSet<'_>],
+    elements: &[u32],
+    effort: Effort,
+) -> (Vec<usize>, usize, bool) {
+    let sys = System::new(sets, elements);
+    let m = sys.len();
+    let local: Vec<CandidateSet<'_>> = (0..sys.sets())
+        .map(|s| CandidateSet {
+            elements: sys.of(s),
+            cost: sys.cost[s],
+        })
+        .collect();
+    let mut best = improve(&sys, greedy(m, &local));
+    let mut bound = 1usize;
+    if best.len() <= bound {
+        return (best, bound, true);
+    }
+    // λ starts at the least 1/|s| over each element's holders (Beasley 1990).
+    let mut lambda: Vec<f64> = (0..m)
+        .map(|e| {
+            sys.holding(e)
+                .iter()
+                .map(|&s| 1.0 / sys.of(s as usize).len() as f64)
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    let mut reduced = vec![0.0; sys.sets()];
+    let mut count = vec![0i64; m];
+    let mut step = 2.0;
+    let mut best_value = f64::NEG_INFINITY;
+    let mut since_better = 0;
+    for k in 0..effort.steps {
+        let mut value: f64 = lambda.iter().sum();
+        for (s, r) in reduced.iter_mut().enumerate() {
+            *r = 1.0 - sys.of(s).iter().map(|&e| lambda[e as usize]).sum::<f64>();
+            if *r < 0.0 {
+                value += *r;
+            }
+        }
+        if value > best_value + 1e-9 {
+            best_value = value;
+            since_better = 0;
+            bound = bound.max((value - BOUND_GUARD).ceil().max(1.0) as usize);
+        } else {
+            since_better += 1;
+            if since_better >= 20 {
+                step /= 2.0;
+                since_better = 0;
+            }
+        }
+        if k % effort.heuristic_every == 0 {
+            let proposed = improve(&sys, from_multipliers(&sys, &lambda));
+            if better(&sys, &proposed, &best) {
+                best = proposed;
+            }
+        }
+        if best.len() <= bound || step < 1e-4 {
+            break;
+        }
+        // The subgradient: 1 less how often each element is covered by the negative sets.
+        count.iter_mut().for_each(|c| *c = 0);
+        for (s, &r) in reduced.iter().enumerate() {
+            if r < 0.0 {
+                for &e in sys.of(s) {
+                    count[e as usize] += 1;
+                }
+            }
+        }
+        let g: Vec<f64> = count
+            .iter()
+            .zip(&lambda)
+            .map(|(&c, &l)| {
+                let g = 1.0 - c as f64;
+                // A multiplier at zero that would go negative stays put (Beasley 1990).
+                if l <= 0.0 && g < 0.0 {
+                    0.0
+                } else {
+                    g
+                }
+            })
+            .collect();
+        let norm: f64 = g.iter().map(|g| g * g).sum();
+        if norm == 0.0 {
+            // The negative sets cover every element exactly once: λ is optimal.
+            break;
+        }
+        let t = step * (1.05 * best.len() as f64 - value).max(1e-3) / norm;
+        for (l, g) in lambda.iter_mut().zip(&g) {
+            *l = (*l + t * g).max(0.0);
+        }
+    }
+    if best.len() > bound {
+        best = improve(&sys, row_weighting(&sys, best, bound, effort.search_steps));
+    }
+    let optimal = best.len() <= bound;
+    (best, bound, optimal)
+}
+
+/// Whether cover `a` beats cover `b`: fewer sets, then less total cost.
+fn better(sys: &System, a: &[usize], b: &[usize]) -> bool {
+    let cost = |c: &[usize]| c.iter().map(|&s| sys.cost[s]).sum::<f64>();
+    a.len() < b.len() || (a.len() == b.len() && cost(a) < cost(b))
+}
+
+/// The cover the multipliers propose (the greedy of Caprara, Fischetti and Toth 1999): while
+/// an element is open, take the set of the least score, where a set's reduced cost over the
+/// open elements it holds, `γ = 1 − Σ λ_e`, and their number `μ` give the score `γ / μ` if
+/// `γ > 0`, else `γ · μ` (then the cost, then the index).
+fn from_multipliers(sys: &System, lambda: &[f64]) -> Vec<usize> {
+    let mut open = vec![true; sys.len()];
+    let mut left = sys.len();
+    let mut mu: Vec<u32> = (0..sys.sets()).map(|s| sys.of(s).len() as u32).collect();
+    let mut gamma: Vec<f64> = (0..sys.sets())
+        .map(|s| 1.0 - sys.of(s).iter().map(|&e| lambda[e as usize]).sum::<f64>())
+        .collect();
+    let score = |g: f64, m: u32| {
+        if g > 0.0 {
+            g / m as f64
+        } else {
+            g * m as f64
+        }
+    };
+    let mut chosen = Vec::new();
+    while left > 0 {
+        let s = (0..sys.sets())
+            .filter(|&s| mu[s] > 0)
+            .min_by(|&a, &b| {
+                score(gamma[a], mu[a])
+                    .total_cmp(&score(gamma[b], mu[b]))
+                    .then(sys.cost[a].total_cmp(&sys.cost[b]))
+                    .then(a.cmp(&b))
+            })
+            .expect("an open element has a holder");
+        chosen.push(s);
+        for &e in sys.of(s) {
+            let e = e as usize;
+            if std::mem::replace(&mut open[e], false) {
+                left -= 1;
+                for &h in sys.holding(e) {
+                    mu[h as usize] -= 1;
+                    gamma[h as usize] += lambda[e];
+                }
+            }
+        }
+    }
+    chosen
+}
+
+/// Local search on a cover: drop redundant sets (the costliest first), then replace two or
+/// more chosen sets by one unchosen set holding every element only they cover, until none can
+/// be.
+fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
+    let mut count = vec![0u32; sys.len()];
+    for &s in &chosen {
+        for &e in sys.of(s) {
+            count[e as usize] += 1;
+        }
+    }
+    drop_redundant(sys, &mut chosen, &mut count);
+    let mut scratch = vec![0u32; sys.len()];
+    while let Some((gone, by)) = absorbing(sys, &chosen, &count, &mut scratch) {
+        for &g in &gone {
+            for &e in sys.of(g) {
+                count[e as usize] -= 1;
+            }
+        }
+        for &e in sys.of(by) {
+            count[e as usize] += 1;
+        }
+        chosen.retain(|s| !gone.contains(s));
+        chosen.push(by);
+        drop_redundant(sys, &mut chosen, &mut count);
+    }
+    chosen.sort_unstable();
+    chosen
+}
+
+/// Drop chosen sets all of whose elements other chosen sets cover, costliest first.
+fn drop_redundant(sys: &System, chosen: &mut Vec<usize>, count: &mut [u32]) {
+    let mut order = chosen.clone();
+    order.sort_by(|&a, &b| sys.cost[b].total_cmp(&sys.cost[a]).then(b.cmp(&a)));
+    for s in order {
+        if sys.of(s).iter().all(|&e| count[e as usize] > 1) {
+            for &e in sys.of(s) {
+                count[e as usize] -= 1;
+            }
+            chosen.retain(|&c| c != s);
+        }
+    }
+}
+
+/// Two or more chosen sets that one unchosen set can replace, and that set: the unchosen set
+/// that replaces the most (then the cheapest, then the first). A set `h` replaces chosen sets
+/// `A` when it holds every element that only sets of `A` cover.
+fn absorbing(
+    sys: &System,
+    chosen: &[usize],
+    count: &[u32],
+    scratch: &mut [u32],
+) -> Option<(Vec<usize>, usize)> {
+    let mut in_cover = vec![false; sys.sets()];
+    for &s in chosen {
+        in_cover[s] = true;
+    }
+    // (h, s): unchosen h holds every element that chosen s alone covers.
+    let mut holds_own: Vec<(u32, u32)> = Vec::new();
+    for &s in chosen {
+        let own: Vec<u32> = sys
+            .of(s)
+            .iter()
+            .copied()
+            .filter(|&e| count[e as usize] == 1)
+            .collect();
+        let Some(&first) = own.first() else { continue };
+        for &h in sys.holding(first as usize) {
+            if !in_cover[h as usize]
+                && own
+                    .iter()
+                    .all(|e| sys.of(h as usize).binary_search(e).is_ok())
+            {
+                holds_own.push((h, s as u32));
+            }
+        }
+    }
+    holds_own.sort_unstable();
+    let mut best: Option<(Vec<usize>, usize)> = None;
+    for group in holds_own.chunk_by(|a, b| a.0 == b.0) {
+        if group.len() < 2 || best.as_ref().is_some_and(|b| b.0.len() >= group.len()) {
+            continue;
+        }
+        let h = group[0].0 as usize;
+        let mut gone: Vec<usize> = group.iter().map(|&(_, s)| s as usize).collect();
+        // Shed sets until h holds every element that only the rest cover.
+        while gone.len() >= 2 && !replaces(sys, &gone, h, count, scratch) {
+            gone.pop();
+        }
+        if gone.len() < 2 {
+            continue;
+        }
+        let wins = match &best {
+            None => true,
+            Some((b, by)) => {
+                gone.len() > b.len()
+                    || (gone.len() == b.len() && sys.cost[h].total_cmp(&sys.cost[*by]).is_lt())
+            }
+        };
+        if wins {
+            best = Some((gone, h));
+        }
+    }
+    best
+}
+
+/// Whether set `h` holds every element that only the chosen sets `gone` cover.
+fn replaces(sys: &System, gone: &[usize], h: usize, count: &[u32], scratch: &mut [u32]) -> bool {
+    for &g in gone {
+        for &e in sys.of(g) {
+            scratch[e as usize] += 1;
+        }
+    }
+    let ok = gone.iter().all(|&g| {
+        sys.of(g).iter().all(|&e| {
+            count[e as usize] > scratch[e as usize] || sys.of(h).binary_search(&e).is_ok()
+        })
+    });
+    for &g in gone {
+        for &e in sys.of(g) {
+            scratch[e as usize] = 0;
+        }
+    }
+    ok
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::set_cover::exact;
+    use rand::{Rng, SeedableRng};
+
+    /// Random set systems: the bound never exceeds the optimum, which never exceeds the cover;
+    /// the cover covers every coverable element; "optimal" only when the cover meets the bound.
+    #[test]
+    fn the_bound_is_valid_and_the_cover_complete_on_random_systems() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        let mut below_greedy = 0;
+        for _ in 0..200 {
+            let universe = rng.random_range(1..30);
+            let owned: Vec<(Vec<u32>, f64)> = (0..rng.random_range(1..40))
+                .map(|_| {
+                    let mut v: Vec<u32> = (0..rng.random_range(1..7))
+                        .map(|_| rng.random_range(0..universe as u32))
+                        .collect();
+                    v.sort_unstable();
+                    v.dedup();
+                    (v, rng.random_range(0..3) as f64)
+                })
+                .collect();
+            let sets: Vec<_> = owned
+                .iter()
+                .map(|(e, c)| CandidateSet {
+                    elements: e,
+                    cost: *c,
+                })
+                .collect();
+            let cover = near_optimal(universe, &sets, Effort::default());
+            let optimum = exact(universe, &sets, None).unwrap().chosen.len();
+            assert!(cover.lower_bound <= optimum, "{owned:?}");
+            assert!(optimum <= cover.chosen.len(), "{owned:?}");
+            assert_eq!(cover.optimal, cover.chosen.len() == cover.lower_bound);
+            let mut covered: Vec<u32> = cover
+                .chosen
+                .iter()
+                .flat_map(|&k| owned[k].0.iter().copied())
+                .collect();
+            covered.sort_unstable();
+            covered.dedup();
+            let mut all: Vec<u32> = owned.iter().flat_map(|o| o.0.iter().copied()).collect();
+            all.sort_unstable();
+            all.dedup();
+            assert_eq!(covered, all, "{owned:?}");
+            if cover.chosen.len() < greedy(universe, &sets).len() {
+                below_greedy += 1;
+            }
+        }
+        assert!(
+            below_greedy > 0,
+            "never better than greedy: the test is too easy"
+        );
+    }
+
+    #[test]
+    fn independent_parts_add_their_bounds() {
+        // Two copies of the greedy trap, on elements 0..12 and 12..24.
+        let a: Vec<Vec<u32>> = vec![
+            vec![0, 1, 2, 3, 4, 5],
+            vec![6, 7, 8, 9, 10, 11],
+            vec![0, 1, 2, 3, 6, 7, 8, 9],
+            vec![4, 5, 10],
+        ];
+        let owned: Vec<Vec<u32>> = a
+            .iter()
+            .cloned()
+            .chain(a.iter().map(|s| s.iter().map(|e| e + 12).collect()))
+            .collect();
+        let sets: Vec<_> = owned
+            .iter()
+            .map(|e| CandidateSet {
+                elements: e,
+                cost: 0.0,
+            })
+            .collect();
+        let cover = near_optimal(24, &sets, Effort::default());
+        assert_eq!(cover.chosen.len(), 4);
+        assert_eq!(cover.lower_bound, 4);
+        assert!(cover.optimal);
+    }
+}
