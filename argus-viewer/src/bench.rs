@@ -12,7 +12,8 @@
 //!
 //! Methods: `approx` and `exact` (scenarios of at most [`SMALL`] targets, as in the paper),
 //! `bcpf-0.1` and `bcpf-0.01` (ε_a in radians), `grid-10`, `grid-5` and `grid-2` (ε in
-//! metres). Every plan is checked with the coverage predicate (`verified`); the time is the
+//! metres), each selecting greedily as the paper does; and `bcpf-0.1-near`, BCPF sampling with
+//! the default near-optimal selection ([`Selector::NearOptimal`]), to show what it saves. Every plan is checked with the coverage predicate (`verified`); the time is the
 //! planner's wall clock in this process, one plan at a time (each planner uses every rayon
 //! thread inside). Seed `k` of a point is generated with seed `k`, so every method plans the
 //! same scenarios.
@@ -20,6 +21,7 @@
 use crate::{CliError, Output};
 use argus_core::file::{validate_scenario, write_atomic};
 use argus_core::generate::{generate, GenerateOptions};
+use argus_core::planner::Selector;
 use argus_core::{plan, verify, Method, PlanOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
@@ -60,6 +62,7 @@ struct Spec {
     eps_a: f64,
     grid_eps: f64,
     small_only: bool,
+    selector: Selector,
 }
 
 impl Spec {
@@ -126,11 +129,16 @@ fn specs(quick: bool) -> Vec<Spec> {
         eps_a,
         grid_eps,
         small_only,
+        selector: Selector::Greedy,
     };
     let all = vec![
         spec("approx", Method::Approx, 0.1, 5.0, true),
         spec("exact", Method::Exact, 0.1, 5.0, true),
         spec("bcpf-0.1", Method::Bcpf, 0.1, 5.0, false),
+        Spec {
+            selector: Selector::NearOptimal,
+            ..spec("bcpf-0.1-near", Method::Bcpf, 0.1, 5.0, false)
+        },
         spec("bcpf-0.01", Method::Bcpf, 0.01, 5.0, false),
         spec("grid-10", Method::Grid, 0.1, 10.0, false),
         spec("grid-5", Method::Grid, 0.1, 5.0, false),
@@ -138,7 +146,12 @@ fn specs(quick: bool) -> Vec<Spec> {
     ];
     if quick {
         all.into_iter()
-            .filter(|s| matches!(s.name, "approx" | "exact" | "bcpf-0.1" | "grid-10"))
+            .filter(|s| {
+                matches!(
+                    s.name,
+                    "approx" | "exact" | "bcpf-0.1" | "bcpf-0.1-near" | "grid-10"
+                )
+            })
             .collect()
     } else {
         all
@@ -191,6 +204,7 @@ pub fn bench(options: &BenchOptions) -> Result<Output, CliError> {
                         method: spec.method,
                         eps_a: spec.eps_a,
                         grid_eps: spec.grid_eps,
+                        selector: spec.selector,
                         ..Default::default()
                     },
                 )

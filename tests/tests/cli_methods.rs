@@ -56,7 +56,11 @@ fn approx_and_exact_plans_verify_from_their_files() {
                 assert!(lb <= drones[1], "{name}: bound {lb} above {}", drones[1]);
                 assert!(err.contains("proven optimal"), "{err}");
             } else {
-                assert!(p["stats"].get("optimal").is_none());
+                // The default near-optimal selection: a bound below its count, and "optimal"
+                // exactly when they meet.
+                let lb = p["stats"]["lower_bound"].as_u64().unwrap() as usize;
+                assert!(lb <= drones[0], "{name}: bound {lb} above {}", drones[0]);
+                assert_eq!(p["stats"]["optimal"], lb == drones[0], "{name}");
             }
         }
         assert!(drones[1] <= drones[0], "{name}: exact {drones:?}");
@@ -153,7 +157,8 @@ fn exact_with_no_time_says_so() {
     let out = dir.path().join("exact.plan.json");
     let (code, err) = plan(&s, "exact", &out, &["--time-limit", "0"]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("not proven optimal"), "{err}");
+    assert!(err.contains("stopped by the time limit"), "{err}");
+    assert!(err.contains("(lower bound 12)"), "{err}");
     let p = json(&out);
     assert_eq!(p["stats"]["optimal"], false);
     assert_eq!(p["stats"]["lower_bound"], 12);
@@ -161,4 +166,35 @@ fn exact_with_no_time_says_so() {
     let (code, err) = plan(&s, "exact", &out, &["--time-limit=-1"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("time-limit"), "{err}");
+}
+
+/// The default selection on paper-large: 14 drones, proven optimal by its lower bound, where
+/// greedy over the same configurations takes 18; both verify. A selection that does not exist
+/// is refused with exit code 2.
+#[test]
+fn near_optimal_selection_beats_greedy_with_a_certificate() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dataset("paper-large.json");
+    let (near, greedy) = (dir.path().join("near.json"), dir.path().join("greedy.json"));
+    let (code, err) = plan(&s, "bcpf", &near, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("14 drones (lower bound 14: proven optimal)"),
+        "{err}"
+    );
+    let (code, err) = plan(&s, "bcpf", &greedy, &["--selection", "greedy"]);
+    assert_eq!(code, 0, "{err}");
+    let (n, g) = (json(&near), json(&greedy));
+    assert_eq!(n["stats"]["configurations"], g["stats"]["configurations"]);
+    assert_eq!(n["cameras"].as_array().unwrap().len(), 14);
+    assert_eq!(g["cameras"].as_array().unwrap().len(), 18);
+    assert_eq!(n["stats"]["lower_bound"], 14);
+    assert_eq!(n["stats"]["optimal"], true);
+    assert!(g["stats"].get("lower_bound").is_none());
+    for p in [&near, &greedy] {
+        assert_eq!(verify(&s, p).0, 0);
+    }
+    let (code, err) = plan(&s, "bcpf", &near, &["--selection", "best"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("unknown selection"), "{err}");
 }

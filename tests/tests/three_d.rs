@@ -320,7 +320,8 @@ fn standoff_keeps_cameras_away_from_walls() {
 
 #[test]
 fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
-    // Plaza seed 2: greedy needs 9 drones, the optimum over the same configurations 8.
+    // Plaza seed 2: greedy needs 9 drones, the optimum over the same configurations 8, which
+    // the default near-optimal selection finds too.
     let dir = tempfile::tempdir().unwrap();
     let s = dir.path().join("plaza-2.json");
     let (code, _, err) = parts(&argus([
@@ -333,7 +334,11 @@ fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
     ]));
     assert_eq!(code, 0, "{err}");
     let (greedy, exact) = (dir.path().join("g.json"), dir.path().join("e.json"));
-    assert_eq!(plan(&s, &greedy, &[]).0, 0);
+    assert_eq!(plan(&s, &greedy, &["--selection", "greedy"]).0, 0);
+    let near = dir.path().join("n.json");
+    let (code, err) = plan(&s, &near, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("drones (lower bound "), "{err}");
     let (code, err) = plan(&s, &exact, &["--method", "slice-exact"]);
     assert_eq!(code, 0, "{err}");
     assert!(
@@ -352,8 +357,13 @@ fn slice_exact_selects_the_optimum_over_the_slice_configurations() {
         count(&g)
     );
     assert!(e["stats"]["lower_bound"].as_u64().unwrap() <= count(&e) as u64);
-    let (code, report, _) = verify(&s, &exact);
-    assert_eq!(code, 0, "{report}");
+    let n = read(&near);
+    assert_eq!(count(&n), count(&e), "near-optimal against the optimum");
+    assert!(n["stats"]["lower_bound"].as_u64().unwrap() <= count(&e) as u64);
+    for p in [&exact, &near] {
+        let (code, report, _) = verify(&s, p);
+        assert_eq!(code, 0, "{report}");
+    }
 
     let (code, err) = plan(&s, &exact, &["--method", "slice-exact", "--time-limit=-1"]);
     assert_eq!(code, 2, "{err}");
