@@ -24,25 +24,40 @@
 
 use super::local_search::row_weighting;
 use super::{greedy, CandidateSet};
+use crate::order;
 use rayon::prelude::*;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
 
 /// How much work [`near_optimal`] may do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Effort {
     /// Subgradient steps per part, at most.
     pub steps: usize,
+    /// Work per part for the subgradient steps, in element visits: a part whose sets hold
+    /// `nnz` elements in all takes at most `work / nnz` steps (and at least
+    /// [`Effort::min_steps`]), so that large parts cost time in proportion to their size.
+    pub work: usize,
+    /// Subgradient steps per part, at least (below [`Effort::steps`]).
+    pub min_steps: usize,
     /// Steps between two covers proposed by the multipliers.
     pub heuristic_every: usize,
-    /// Steps of the row-weighting local search per part, at most.
+    /// Steps of the row-weighting local search per part: this many, and
+    /// [`Effort::search_per_element`] more per element of the part.
     pub search_steps: usize,
+    /// Row-weighting steps per element of a part, beside [`Effort::search_steps`].
+    pub search_per_element: usize,
 }
 
 impl Default for Effort {
     fn default() -> Self {
         Effort {
             steps: 1500,
+            work: 150_000_000,
+            min_steps: 100,
             heuristic_every: 5,
             search_steps: 20_000,
+            search_per_element: 10,
         }
     }
 }
@@ -303,7 +318,9 @@ fn solve_part(
     let mut step = 2.0;
     let mut best_value = f64::NEG_INFINITY;
     let mut since_better = 0;
-    for k in 0..effort.steps {
+    let steps = (effort.work / sys.elements.len().max(1)).clamp(effort.min_steps, effort.steps);
+    let every = effort.heuristic_every.max(steps / 30).max(1);
+    for k in 0..steps {
         let mut value: f64 = lambda.iter().sum();
         for (s, r) in reduced.iter_mut().enumerate() {
             *r = 1.0 - sys.of(s).iter().map(|&e| lambda[e as usize]).sum::<f64>();
@@ -322,7 +339,7 @@ fn solve_part(
                 since_better = 0;
             }
         }
-        if k % effort.heuristic_every == 0 {
+        if k % every == 0 {
             let proposed = improve(&sys, from_multipliers(&sys, &lambda));
             if better(&sys, &proposed, &best) {
                 best = proposed;
@@ -364,7 +381,15 @@ fn solve_part(
         }
     }
     if best.len() > bound {
-        best = improve(&sys, row_weighting(&sys, best, bound, effort.search_steps));
+        best = improve(
+            &sys,
+            row_weighting(
+                &sys,
+                best,
+                bound,
+                effort.search_steps + effort.search_per_element * m,
+            ),
+        );
     }
     let optimal = best.len() <= bound;
     (best, bound, optimal)
@@ -394,17 +419,21 @@ fn from_multipliers(sys: &System, lambda: &[f64]) -> Vec<usize> {
             g * m as f64
         }
     };
+    // Covering elements only raises a set's score (γ grows, μ shrinks), so a lazy heap
+    // serves: an entry whose score is stale is scored anew and pushed back.
+    let key =
+        |s: usize, g: f64, m: u32| Reverse((order::key(score(g, m)), order::key(sys.cost[s]), s));
+    let mut heap: BinaryHeap<_> = (0..sys.sets()).map(|s| key(s, gamma[s], mu[s])).collect();
     let mut chosen = Vec::new();
     while left > 0 {
-        let s = (0..sys.sets())
-            .filter(|&s| mu[s] > 0)
-            .min_by(|&a, &b| {
-                score(gamma[a], mu[a])
-                    .total_cmp(&score(gamma[b], mu[b]))
-                    .then(sys.cost[a].total_cmp(&sys.cost[b]))
-                    .then(a.cmp(&b))
-            })
-            .expect("an open element has a holder");
+        let Reverse((stored, _, s)) = heap.pop().expect("an open element has a holder");
+        if mu[s] == 0 {
+            continue;
+        }
+        if order::key(score(gamma[s], mu[s])) != stored {
+            heap.push(key(s, gamma[s], mu[s]));
+            continue;
+        }
         chosen.push(s);
         for &e in sys.of(s) {
             let e = e as usize;
