@@ -24,19 +24,25 @@ fn quick_bench_writes_csv_and_plots_of_verified_plans() {
         Some("parameter,value,seed,method,drones,seconds,verified")
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    // 3 sweeps × 2 values × 2 seeds × 4 methods (all scenarios small enough for approx).
-    assert_eq!(rows.len(), 48);
+    // 3 sweeps × 2 values × 2 seeds × 5 methods (all scenarios small enough for approx).
+    assert_eq!(rows.len(), 60);
     for r in &rows {
         assert_eq!(r.len(), 7, "{r:?}");
         assert_eq!(r[6], "true", "{r:?}");
         assert!(r[4].parse::<usize>().unwrap() > 0);
         assert!(r[5].parse::<f64>().unwrap() >= 0.0);
     }
-    // Same scenario, same seed: exact never needs more drones than approx.
-    for pair in rows.chunks(4) {
-        let (approx, exact) = (&pair[0], &pair[1]);
-        assert_eq!((approx[3], exact[3]), ("approx", "exact"));
-        assert!(exact[4].parse::<usize>().unwrap() <= approx[4].parse::<usize>().unwrap());
+    // Same scenario, same seed: exact never needs more drones than approx, nor the
+    // near-optimal selection more than greedy over the same BCPF configurations.
+    let drones = |r: &Vec<&str>| r[4].parse::<usize>().unwrap();
+    for run in rows.chunks(5) {
+        let methods: Vec<&str> = run.iter().map(|r| r[3]).collect();
+        assert_eq!(
+            methods,
+            ["approx", "exact", "bcpf-0.1", "bcpf-0.1-near", "grid-10"]
+        );
+        assert!(drones(&run[1]) <= drones(&run[0]));
+        assert!(drones(&run[3]) <= drones(&run[2]));
     }
     for svg in ["targets.svg", "r_max.svg", "aov.svg"] {
         let text = std::fs::read_to_string(out.join(svg)).unwrap();
