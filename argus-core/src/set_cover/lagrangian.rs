@@ -177,8 +177,8 @@ fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
 }
 
 /// Of `among` (ascending), the sets not inside another one (of equal sets the cheapest, then
-/// the first), ascending. Each set is compared only with the kept sets holding its first
-/// element, largest first.
+/// the first), ascending. Each set, largest first, is compared only with the kept sets holding
+/// its least-held element.
 fn undominated(sets: &[CandidateSet<'_>], among: &[usize], universe: usize) -> Vec<usize> {
     let mut order = among.to_vec();
     order.sort_by(|&a, &b| {
@@ -200,7 +200,13 @@ fn undominated(sets: &[CandidateSet<'_>], among: &[usize], universe: usize) -> V
     let mut kept = Vec::new();
     for s in order {
         let mine = sorted(s);
-        let inside = holding[mine[0] as usize].iter().any(|&k| {
+        // Only a kept set holding every element of this one can hold it: look among the
+        // holders of its least-held element.
+        let rarest = *mine
+            .iter()
+            .min_by_key(|&&e| holding[e as usize].len())
+            .expect("parts have no empty sets");
+        let inside = holding[rarest as usize].iter().any(|&k| {
             let big = &elements[k as usize];
             mine.iter().all(|e| big.binary_search(e).is_ok())
         });
