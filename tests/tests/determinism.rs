@@ -31,11 +31,17 @@ fn plans_are_byte_identical_with_one_and_two_threads() {
         random.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0));
-    for s in [
-        dataset("paper-large.json"),
-        dataset("courtyard.json"),
-        random,
-    ] {
+    // Every shipped dataset (the default near-optimal selection; 3D ones by the slice
+    // planner), and a random scenario with walls.
+    let mut scenarios: Vec<std::path::PathBuf> = std::fs::read_dir(dataset(""))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    scenarios.sort();
+    assert!(scenarios.len() >= 10, "{scenarios:?}");
+    scenarios.push(random);
+    for s in scenarios {
         let one = plan_bytes(&s, "1");
         assert!(!one.is_empty());
         assert_eq!(one, plan_bytes(&s, "2"), "{}", s.display());
