@@ -456,8 +456,9 @@ fn from_multipliers(sys: &System, lambda: &[f64]) -> Vec<usize> {
 }
 
 /// Local search on a cover: drop redundant sets (the costliest first), then replace two or
-/// more chosen sets by one unchosen set holding every element only they cover, until none can
-/// be.
+/// more chosen sets by one unchosen set holding every element only they cover, in passes over
+/// every such move (the largest first, each checked anew against the cover as it is then),
+/// until a pass finds none.
 fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
     let mut count = vec![0u32; sys.len()];
     for &s in &chosen {
@@ -466,19 +467,46 @@ fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
         }
     }
     drop_redundant(sys, &mut chosen, &mut count);
+    let mut in_cover = vec![false; sys.sets()];
+    for &s in &chosen {
+        in_cover[s] = true;
+    }
     let mut scratch = vec![0u32; sys.len()];
-    while let Some((gone, by)) = absorbing(sys, &chosen, &count, &mut scratch) {
-        for &g in &gone {
-            for &e in sys.of(g) {
-                count[e as usize] -= 1;
+    loop {
+        let mut moved = false;
+        for (h, group) in moves(sys, &chosen, &count, &in_cover) {
+            if in_cover[h] {
+                continue;
             }
+            let mut gone: Vec<usize> = group.into_iter().filter(|&g| in_cover[g]).collect();
+            // Shed sets until h holds every element that only the rest cover.
+            while gone.len() >= 2 && !replaces(sys, &gone, h, &count, &mut scratch) {
+                gone.pop();
+            }
+            if gone.len() < 2 {
+                continue;
+            }
+            for &g in &gone {
+                in_cover[g] = false;
+                for &e in sys.of(g) {
+                    count[e as usize] -= 1;
+                }
+            }
+            in_cover[h] = true;
+            for &e in sys.of(h) {
+                count[e as usize] += 1;
+            }
+            moved = true;
         }
-        for &e in sys.of(by) {
-            count[e as usize] += 1;
+        if !moved {
+            break;
         }
-        chosen.retain(|s| !gone.contains(s));
-        chosen.push(by);
+        chosen = (0..sys.sets()).filter(|&s| in_cover[s]).collect();
         drop_redundant(sys, &mut chosen, &mut count);
+        in_cover.iter_mut().for_each(|x| *x = false);
+        for &s in &chosen {
+            in_cover[s] = true;
+        }
     }
     chosen.sort_unstable();
     chosen
@@ -488,29 +516,26 @@ fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
 fn drop_redundant(sys: &System, chosen: &mut Vec<usize>, count: &mut [u32]) {
     let mut order = chosen.clone();
     order.sort_by(|&a, &b| sys.cost[b].total_cmp(&sys.cost[a]).then(b.cmp(&a)));
+    let mut dropped = Vec::new();
     for s in order {
         if sys.of(s).iter().all(|&e| count[e as usize] > 1) {
             for &e in sys.of(s) {
                 count[e as usize] -= 1;
             }
-            chosen.retain(|&c| c != s);
+            dropped.push(s);
         }
     }
+    chosen.retain(|c| !dropped.contains(c));
 }
 
-/// Two or more chosen sets that one unchosen set can replace, and that set: the unchosen set
-/// that replaces the most (then the cheapest, then the first). A set `h` replaces chosen sets
-/// `A` when it holds every element that only sets of `A` cover.
-fn absorbing(
+/// Every unchosen set that holds the own elements (those no other chosen set covers) of two or
+/// more chosen sets, with those sets: the most sets first, then the cheapest, then the first.
+fn moves(
     sys: &System,
     chosen: &[usize],
     count: &[u32],
-    scratch: &mut [u32],
-) -> Option<(Vec<usize>, usize)> {
-    let mut in_cover = vec![false; sys.sets()];
-    for &s in chosen {
-        in_cover[s] = true;
-    }
+    in_cover: &[bool],
+) -> Vec<(usize, Vec<usize>)> {
     // (h, s): unchosen h holds every element that chosen s alone covers.
     let mut holds_own: Vec<(u32, u32)> = Vec::new();
     for &s in chosen {
@@ -532,32 +557,21 @@ fn absorbing(
         }
     }
     holds_own.sort_unstable();
-    let mut best: Option<(Vec<usize>, usize)> = None;
-    for group in holds_own.chunk_by(|a, b| a.0 == b.0) {
-        if group.len() < 2 || best.as_ref().is_some_and(|b| b.0.len() >= group.len()) {
-            continue;
-        }
-        let h = group[0].0 as usize;
-        let mut gone: Vec<usize> = group.iter().map(|&(_, s)| s as usize).collect();
-        // Shed sets until h holds every element that only the rest cover.
-        while gone.len() >= 2 && !replaces(sys, &gone, h, count, scratch) {
-            gone.pop();
-        }
-        if gone.len() < 2 {
-            continue;
-        }
-        let wins = match &best {
-            None => true,
-            Some((b, by)) => {
-                gone.len() > b.len()
-                    || (gone.len() == b.len() && sys.cost[h].total_cmp(&sys.cost[*by]).is_lt())
-            }
-        };
-        if wins {
-            best = Some((gone, h));
-        }
-    }
-    best
+    let mut moves: Vec<(usize, Vec<usize>)> = holds_own
+        .chunk_by(|a, b| a.0 == b.0)
+        .filter(|group| group.len() >= 2)
+        .map(|group| {
+            let h = group[0].0 as usize;
+            (h, group.iter().map(|&(_, s)| s as usize).collect())
+        })
+        .collect();
+    moves.sort_by(|a, b| {
+        b.1.len()
+            .cmp(&a.1.len())
+            .then(sys.cost[a.0].total_cmp(&sys.cost[b.0]))
+            .then(a.0.cmp(&b.0))
+    });
+    moves
 }
 
 /// Whether set `h` holds every element that only the chosen sets `gone` cover.
