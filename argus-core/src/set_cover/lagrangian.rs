@@ -40,8 +40,8 @@ pub struct Effort {
     pub work: usize,
     /// Subgradient steps per part, at least (below [`Effort::steps`]).
     pub min_steps: usize,
-    /// Steps between two covers proposed by the multipliers.
-    pub heuristic_every: usize,
+    /// Covers proposed by the multipliers per part, at most (spread over the steps).
+    pub covers: usize,
     /// Steps of the row-weighting local search per part: this many, and
     /// [`Effort::search_per_element`] more per element of the part.
     pub search_steps: usize,
@@ -55,7 +55,7 @@ impl Default for Effort {
             steps: 1500,
             work: 150_000_000,
             min_steps: 100,
-            heuristic_every: 5,
+            covers: 30,
             search_steps: 20_000,
             search_per_element: 10,
         }
@@ -324,8 +324,13 @@ fn solve_part(
     let mut step = 2.0;
     let mut best_value = f64::NEG_INFINITY;
     let mut since_better = 0;
-    let steps = (effort.work / sys.elements.len().max(1)).clamp(effort.min_steps, effort.steps);
-    let every = effort.heuristic_every.max(steps / 30).max(1);
+    // The multipliers' covers cost a heap pass over the part each (about ten element visits
+    // per element held): [`Effort::covers`] of them, fewer where a tenth of the work does not
+    // pay for that many, three at least.
+    let nnz = sys.elements.len().max(1);
+    let steps = (effort.work / nnz).clamp(effort.min_steps, effort.steps);
+    let covers = (effort.work / (10 * nnz)).clamp(3, effort.covers.max(3));
+    let every = steps.div_ceil(covers).max(1);
     for k in 0..steps {
         let mut value: f64 = lambda.iter().sum();
         for (s, r) in reduced.iter_mut().enumerate() {
