@@ -1,14 +1,16 @@
-//! Set cover (paper §6.3, the *configuration selector*): greedy, and the exact optimum
+//! Set cover (paper §6.3, the *configuration selector*): greedy, the near-optimal search with
+//! a lower bound ([`near_optimal()`], the planners' default), and the exact optimum
 //! ([`exact()`]).
 //!
-//! Each round takes the set that covers the most still-uncovered elements; among equal gains
-//! the one with the least cost (the configurations' total deviation f1), then the lowest index,
-//! so the result is deterministic. Gains are kept exact: an inverted index (element → the sets
-//! holding it) lowers the gain of every set holding an element as it gets covered, and each
-//! round scans the gains (a few tens of rounds over contiguous integers), so the selection is
-//! the plain greedy's. Greedy over a comprehensive set system is within `H(n) ≤ 1 + ln n` of the
-//! optimum (Chvátal 1979). A final reverse-delete pass drops any chosen set that the later
-//! choices made redundant (which only lowers the count, so the bound still holds).
+//! Greedy: each round takes the set that covers the most still-uncovered elements; among equal
+//! gains the one with the least cost (the configurations' total deviation f1), then the lowest
+//! index, so the result is deterministic. Gains are kept exact: an inverted index (element →
+//! the sets holding it) lowers the gain of every set holding an element as it gets covered, and
+//! a lazy heap (gains only fall) finds each round's best in logarithmic time, so the selection
+//! is the plain greedy's in O(nnz log n) in all. Greedy over a comprehensive set system is
+//! within `H(n) ≤ 1 + ln n` of the optimum (Chvátal 1979). A final reverse-delete pass drops any
+//! chosen set that the later choices made redundant (which only lowers the count, so the bound
+//! still holds).
 
 mod exact;
 mod lagrangian;
@@ -18,6 +20,8 @@ pub use exact::{exact, ExactCover, ExactError, SOLVER};
 pub use lagrangian::{near_optimal, Cover, Effort};
 
 use crate::order;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
 
 /// A set to choose from: the elements it covers and its tie-breaking cost.
 #[derive(Debug, Clone, Copy)]
@@ -65,20 +69,24 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
     let mut covered = vec![false; universe];
     // Elements some set covers: once they are all covered the rest gain nothing.
     let mut uncovered = (0..universe).filter(|&e| start[e + 1] > start[e]).count();
+    // The most gain, then the least cost, then the first index, on top. Gains only fall, so
+    // an entry whose gain is stale is pushed back with the gain it has now; the entry on top
+    // with its gain up to date is the best set.
+    let mut heap: BinaryHeap<(u32, Reverse<(u64, usize)>)> = (0..sets.len())
+        .filter(|&i| gain[i] > 0)
+        .map(|i| (gain[i], Reverse((cost[i], i))))
+        .collect();
     let mut chosen = Vec::new();
     while uncovered > 0 {
-        let Some(&most) = gain.iter().max() else {
+        let Some((stored, Reverse((_, best)))) = heap.pop() else {
             break;
         };
-        // The least cost among the sets of the largest gain, the first of them on ties.
-        let best = gain
-            .iter()
-            .zip(&cost)
-            .enumerate()
-            .filter(|(_, (&g, _))| g == most)
-            .min_by_key(|&(i, (_, &c))| (c, i))
-            .map(|(i, _)| i)
-            .expect("the largest gain is some set's");
+        if stored != gain[best] {
+            if gain[best] > 0 {
+                heap.push((gain[best], Reverse((cost[best], best))));
+            }
+            continue;
+        }
         for &e in sets[best].elements {
             if !std::mem::replace(&mut covered[e as usize], true) {
                 uncovered -= 1;
