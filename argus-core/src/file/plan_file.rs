@@ -161,12 +161,14 @@ pub struct Stats {
     /// are reproducible byte for byte.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seconds: Option<f64>,
-    /// `exact` only: a proven lower bound on the number of cameras (the LP relaxation of the
-    /// set cover over the same configurations, rounded up).
+    /// A proven lower bound on the number of cameras of any cover from the same configurations:
+    /// the Lagrangian bound of the near-optimal selection, or the LP relaxation for `exact`,
+    /// rounded up; `None` with greedy selection.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lower_bound: Option<usize>,
-    /// `exact` only: whether the cameras are proven the fewest among these configurations
-    /// (false when the time limit cut the search short).
+    /// Whether the cameras are proven the fewest among these configurations (they meet the
+    /// bound, or the integer program finished; false when `exact`'s time limit cut it short);
+    /// `None` with greedy selection.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimal: Option<bool>,
 }
