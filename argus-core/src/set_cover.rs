@@ -128,8 +128,66 @@ fn drop_redundant(universe: usize, sets: &[CandidateSet<'_>], chosen: Vec<usize>
         .collect()
 }
 
+/// Random set systems for the selectors' tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::CandidateSet;
+    use rand::Rng;
+    use std::ops::Range;
+
+    /// `count` sets (a number drawn from the range) of `size` random elements of
+    /// `0..universe` each (duplicates merged), sorted, each with a cost drawn from `costs`.
+    pub(crate) fn random_sets(
+        rng: &mut impl Rng,
+        universe: usize,
+        count: Range<usize>,
+        size: Range<usize>,
+        costs: &[f64],
+    ) -> Vec<(Vec<u32>, f64)> {
+        (0..rng.random_range(count))
+            .map(|_| {
+                let mut v: Vec<u32> = (0..rng.random_range(size.clone()))
+                    .map(|_| rng.random_range(0..universe as u32))
+                    .collect();
+                v.sort_unstable();
+                v.dedup();
+                (v, costs[rng.random_range(0..costs.len())])
+            })
+            .collect()
+    }
+
+    /// The sets of [`random_sets`] as the selectors take them.
+    pub(crate) fn candidate_sets(owned: &[(Vec<u32>, f64)]) -> Vec<CandidateSet<'_>> {
+        owned
+            .iter()
+            .map(|(e, c)| CandidateSet {
+                elements: e,
+                cost: *c,
+            })
+            .collect()
+    }
+
+    /// The elements the sets `chosen` of `owned` cover, and those any set covers, each sorted.
+    pub(crate) fn covered_and_coverable(
+        owned: &[(Vec<u32>, f64)],
+        chosen: &[usize],
+    ) -> (Vec<u32>, Vec<u32>) {
+        let union = |sets: &mut dyn Iterator<Item = &Vec<u32>>| {
+            let mut all: Vec<u32> = sets.flatten().copied().collect();
+            all.sort_unstable();
+            all.dedup();
+            all
+        };
+        (
+            union(&mut chosen.iter().map(|&k| &owned[k].0)),
+            union(&mut owned.iter().map(|o| &o.0)),
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::testing::{candidate_sets, random_sets};
     use super::*;
     use rand::{Rng, SeedableRng};
 
@@ -166,24 +224,9 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for _ in 0..300 {
             let universe = rng.random_range(1..40);
-            let owned: Vec<(Vec<u32>, f64)> = (0..rng.random_range(1..60))
-                .map(|_| {
-                    let mut v: Vec<u32> = (0..rng.random_range(0..8))
-                        .map(|_| rng.random_range(0..universe as u32))
-                        .collect();
-                    v.sort_unstable();
-                    v.dedup();
-                    // Few distinct costs, so ties are common (−0 before +0, as total_cmp).
-                    (v, [-0.0, 0.0, 1.0][rng.random_range(0..3)])
-                })
-                .collect();
-            let sets: Vec<_> = owned
-                .iter()
-                .map(|(e, c)| CandidateSet {
-                    elements: e,
-                    cost: *c,
-                })
-                .collect();
+            // Few distinct costs, so ties are common (−0 before +0, as total_cmp).
+            let owned = random_sets(&mut rng, universe, 1..60, 0..8, &[-0.0, 0.0, 1.0]);
+            let sets = candidate_sets(&owned);
             let plain = drop_redundant(universe, &sets, plain(universe, &sets));
             assert_eq!(greedy(universe, &sets), plain);
         }

@@ -201,6 +201,7 @@ fn undominated(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::set_cover::testing::{candidate_sets, covered_and_coverable, random_sets};
     use rand::{Rng, SeedableRng};
 
     /// The optimum by trying every subset, smallest first.
@@ -256,37 +257,14 @@ mod tests {
         let mut beaten = 0;
         for _ in 0..150 {
             let universe = rng.random_range(1..20);
-            let owned: Vec<Vec<u32>> = (0..rng.random_range(1..14))
-                .map(|_| {
-                    let mut v: Vec<u32> = (0..rng.random_range(1..6))
-                        .map(|_| rng.random_range(0..universe as u32))
-                        .collect();
-                    v.sort_unstable();
-                    v.dedup();
-                    v
-                })
-                .collect();
-            let sets: Vec<_> = owned
-                .iter()
-                .map(|e| CandidateSet {
-                    elements: e,
-                    cost: 0.0,
-                })
-                .collect();
+            let system = random_sets(&mut rng, universe, 1..14, 1..6, &[0.0]);
+            let sets = candidate_sets(&system);
+            let owned: Vec<Vec<u32>> = system.iter().map(|s| s.0.clone()).collect();
             let best = exact(universe, &sets, None).unwrap();
             let want = brute_force(universe, &owned);
             assert_eq!(best.chosen.len(), want, "{owned:?}");
             assert!(best.optimal && best.lower_bound <= want);
-            let mut covered: Vec<u32> = best
-                .chosen
-                .iter()
-                .flat_map(|&k| owned[k].iter().copied())
-                .collect();
-            covered.sort_unstable();
-            covered.dedup();
-            let mut all: Vec<u32> = owned.iter().flatten().copied().collect();
-            all.sort_unstable();
-            all.dedup();
+            let (covered, all) = covered_and_coverable(&system, &best.chosen);
             assert_eq!(covered, all);
             if greedy(universe, &sets).len() > want {
                 beaten += 1;

@@ -603,6 +603,7 @@ fn replaces(sys: &System, gone: &[usize], h: usize, count: &[u32], scratch: &mut
 mod tests {
     use super::*;
     use crate::set_cover::exact;
+    use crate::set_cover::testing::{candidate_sets, covered_and_coverable, random_sets};
     use rand::{Rng, SeedableRng};
 
     /// Random set systems: the bound never exceeds the optimum, which never exceeds the cover;
@@ -613,38 +614,14 @@ mod tests {
         let mut below_greedy = 0;
         for _ in 0..200 {
             let universe = rng.random_range(1..30);
-            let owned: Vec<(Vec<u32>, f64)> = (0..rng.random_range(1..40))
-                .map(|_| {
-                    let mut v: Vec<u32> = (0..rng.random_range(1..7))
-                        .map(|_| rng.random_range(0..universe as u32))
-                        .collect();
-                    v.sort_unstable();
-                    v.dedup();
-                    (v, rng.random_range(0..3) as f64)
-                })
-                .collect();
-            let sets: Vec<_> = owned
-                .iter()
-                .map(|(e, c)| CandidateSet {
-                    elements: e,
-                    cost: *c,
-                })
-                .collect();
+            let owned = random_sets(&mut rng, universe, 1..40, 1..7, &[0.0, 1.0, 2.0]);
+            let sets = candidate_sets(&owned);
             let cover = near_optimal(universe, &sets, Effort::default());
             let optimum = exact(universe, &sets, None).unwrap().chosen.len();
             assert!(cover.lower_bound <= optimum, "{owned:?}");
             assert!(optimum <= cover.chosen.len(), "{owned:?}");
             assert_eq!(cover.optimal, cover.chosen.len() == cover.lower_bound);
-            let mut covered: Vec<u32> = cover
-                .chosen
-                .iter()
-                .flat_map(|&k| owned[k].0.iter().copied())
-                .collect();
-            covered.sort_unstable();
-            covered.dedup();
-            let mut all: Vec<u32> = owned.iter().flat_map(|o| o.0.iter().copied()).collect();
-            all.sort_unstable();
-            all.dedup();
+            let (covered, all) = covered_and_coverable(&owned, &cover.chosen);
             assert_eq!(covered, all, "{owned:?}");
             if cover.chosen.len() < greedy(universe, &sets).len() {
                 below_greedy += 1;
