@@ -11,6 +11,7 @@
 //! limit gives the same cover every run; one cut short by the limit depends on the machine's
 //! speed (and says so: `optimal: false`).
 
+use super::lagrangian::undominated;
 use super::{greedy, CandidateSet};
 #[cfg(feature = "highs")]
 use good_lp::highs as solver;
@@ -69,7 +70,10 @@ pub fn exact(
     sets: &[CandidateSet<'_>],
     time_limit: Option<f64>,
 ) -> Result<ExactCover, ExactError> {
-    let kept = undominated(universe, sets);
+    let nonempty: Vec<usize> = (0..sets.len())
+        .filter(|&i| !sets[i].elements.is_empty())
+        .collect();
+    let kept = undominated(sets, &nonempty, universe);
     let kept_sets: Vec<CandidateSet<'_>> = kept.iter().map(|&i| sets[i]).collect();
     let incumbent = greedy(universe, &kept_sets);
     let mut rows: Vec<Vec<usize>> = vec![Vec::new(); universe];
@@ -160,42 +164,6 @@ fn solve(
         .map_err(|e: ResolutionError| ExactError(e.to_string()))?;
     let optimal = matches!(solution.status(), SolutionStatus::Optimal);
     Ok((x.iter().map(|&v| solution.value(v)).collect(), optimal))
-}
-
-/// Indices of the sets not contained in another one (of equal sets, the cheapest, then the
-/// first), ascending.
-fn undominated(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
-    let words = universe.div_ceil(64).max(1);
-    let bits: Vec<Vec<u64>> = sets
-        .iter()
-        .map(|s| {
-            let mut b = vec![0u64; words];
-            for &e in s.elements {
-                b[e as usize / 64] |= 1 << (e % 64);
-            }
-            b
-        })
-        .collect();
-    let mut order: Vec<usize> = (0..sets.len())
-        .filter(|&i| !sets[i].elements.is_empty())
-        .collect();
-    order.sort_by(|&a, &b| {
-        sets[b]
-            .elements
-            .len()
-            .cmp(&sets[a].elements.len())
-            .then(sets[a].cost.total_cmp(&sets[b].cost))
-            .then(a.cmp(&b))
-    });
-    let mut kept: Vec<usize> = Vec::new();
-    for i in order {
-        let inside = |j: &usize| bits[i].iter().zip(&bits[*j]).all(|(a, b)| a & !b == 0);
-        if !kept.iter().any(inside) {
-            kept.push(i);
-        }
-    }
-    kept.sort_unstable();
-    kept
 }
 
 #[cfg(test)]

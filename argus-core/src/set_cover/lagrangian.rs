@@ -176,10 +176,14 @@ fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
     parts
 }
 
-/// Of `among` (ascending), the sets not inside another one (of equal sets the cheapest, then
+/// Of `among` (ascending, none empty), the sets not inside another one (of equal sets the cheapest, then
 /// the first), ascending. Each set, largest first, is compared only with the kept sets holding
 /// its least-held element.
-fn undominated(sets: &[CandidateSet<'_>], among: &[usize], universe: usize) -> Vec<usize> {
+pub(super) fn undominated(
+    sets: &[CandidateSet<'_>],
+    among: &[usize],
+    universe: usize,
+) -> Vec<usize> {
     let mut order = among.to_vec();
     order.sort_by(|&a, &b| {
         sets[b]
@@ -205,7 +209,7 @@ fn undominated(sets: &[CandidateSet<'_>], among: &[usize], universe: usize) -> V
         let rarest = *mine
             .iter()
             .min_by_key(|&&e| holding[e as usize].len())
-            .expect("parts have no empty sets");
+            .expect("no empty sets among them");
         let inside = holding[rarest as usize].iter().any(|&k| {
             let big = &elements[k as usize];
             mine.iter().all(|e| big.binary_search(e).is_ok())
