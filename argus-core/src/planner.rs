@@ -284,12 +284,9 @@ pub fn plan_with(
             return Ok((plan, Trace::default()));
         }
     };
-    let selector = match (options.method, options.selector) {
-        (Method::Exact, _) | (_, Selector::Exact { .. }) => Selector::Exact {
-            time_limit: options.time_limit,
-        },
-        (_, selector) => selector,
-    };
+    let selector = options
+        .selector
+        .resolve(options.method == Method::Exact, options.time_limit);
     let (mut plan, trace) = select_with(
         scenario,
         candidates,
@@ -326,6 +323,24 @@ pub enum Selector {
 pub type Selection = (Vec<usize>, Option<usize>, Option<bool>);
 
 impl Selector {
+    /// The selector a planner runs: the integer program within `time_limit` when this one or
+    /// the method (`exact`: `--method exact`, `slice-exact`) asks for the optimum, else this
+    /// one.
+    ///
+    /// ```
+    /// use argus_core::planner::Selector;
+    /// let exact = Selector::Exact { time_limit: Some(5.0) };
+    /// assert_eq!(Selector::Greedy.resolve(true, Some(5.0)), exact);
+    /// assert_eq!(Selector::Exact { time_limit: None }.resolve(false, Some(5.0)), exact);
+    /// assert_eq!(Selector::NearOptimal.resolve(false, Some(5.0)), Selector::NearOptimal);
+    /// ```
+    pub fn resolve(self, exact: bool, time_limit: Option<f64>) -> Selector {
+        match (exact, self) {
+            (true, _) | (_, Selector::Exact { .. }) => Selector::Exact { time_limit },
+            (_, selector) => selector,
+        }
+    }
+
     /// Choose from `sets` over `universe` elements: `greedy()` for [`Selector::Greedy`] (each
     /// planner has its own), the Lagrangian search for [`Selector::NearOptimal`] (or `greedy()`'s
     /// cover where that has fewer sets), the integer program for [`Selector::Exact`].

@@ -13,8 +13,9 @@
 //! Methods: `approx` and `exact` (scenarios of at most [`SMALL`] targets, as in the paper),
 //! `bcpf-0.1` and `bcpf-0.01` (ε_a in radians), `grid-10`, `grid-5` and `grid-2` (ε in
 //! metres), each selecting greedily as the paper does; and `bcpf-0.1-near`, BCPF sampling with
-//! the default near-optimal selection ([`Selector::NearOptimal`]), to show what it saves. Every plan is checked with the coverage predicate (`verified`); the time is the
-//! planner's wall clock in this process, one plan at a time (each planner uses every rayon
+//! the default near-optimal selection ([`Selector::NearOptimal`]), to show what it saves.
+//! Every plan is checked with the coverage predicate (`verified`); the time is the planner's
+//! wall clock in this process, one plan at a time (each planner uses every rayon
 //! thread inside). Seed `k` of a point is generated with seed `k`, so every method plans the
 //! same scenarios.
 

@@ -235,14 +235,10 @@ fn run_planner(
             eps_r: options.eps_r,
             timings: options.timings,
             standoff_m: standoff.unwrap_or(defaults.standoff_m),
-            selector: match (planner, options.selector) {
-                (Planner::Slice { exact: true }, _) | (_, Selector::Exact { .. }) => {
-                    Selector::Exact {
-                        time_limit: options.time_limit,
-                    }
-                }
-                (_, selector) => selector,
-            },
+            selector: options.selector.resolve(
+                matches!(planner, Planner::Slice { exact: true }),
+                options.time_limit,
+            ),
             ..defaults
         };
         if want_sets {

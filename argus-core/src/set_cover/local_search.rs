@@ -41,14 +41,8 @@ pub(super) fn row_weighting(
         let s = search.to_drop(last_added);
         search.drop(s, step);
         let e = search.open[rng.random_range(0..search.open.len())];
-        let Some(h) = search.to_add(e) else {
-            // No holder of `e` may come back yet: take its best one all the same.
-            let h = search.best_holder(e);
-            search.add(h, step);
-            last_added = h;
-            search.weigh_open();
-            continue;
-        };
+        // When no holder of `e` may come back yet, its best one all the same.
+        let h = search.to_add(e).unwrap_or_else(|| search.best_holder(e));
         search.add(h, step);
         last_added = h;
         search.weigh_open();
