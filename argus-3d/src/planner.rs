@@ -13,7 +13,7 @@ use argus_core::file::{
     Plan, PlanTolerance, PlannedCamera, SetSystem, Stats, Uncoverable, PLAN_FORMAT,
 };
 use argus_core::geometry::{normalize_signed, point_segment_distance, Segment};
-use argus_core::planner::{failure_key, tally, Selector};
+use argus_core::planner::{failure_key, tally, windows, Selector};
 use argus_core::set_cover::{greedy, CandidateSet};
 use argus_core::{Camera, PlanError, Scenario};
 use glam::DVec3;
@@ -226,9 +226,11 @@ fn plan_impl(
         })
         .collect();
     let n = scenario.targets.len();
-    let (chosen, lower_bound, optimal) = options
-        .selector
-        .choose(n, &sets, || select(n, &found, &sets))?;
+    let midpoints: Vec<_> = scenario.targets.iter().map(|t| t.midpoint()).collect();
+    let (chosen, lower_bound, optimal) =
+        options
+            .selector
+            .choose(n, &sets, &windows(&midpoints), || select(n, &found, &sets))?;
     let set_system = with_sets.then(|| {
         let mut sets = SetSystem::new(scenario);
         for c in &kept {

@@ -5,10 +5,11 @@ use crate::candidates::{BcpfSampling, Candidate, CandidateGenerator, Comprehensi
 use crate::coverage::{Coverage, Failure};
 use crate::file::{Plan, PlanTolerance, PlannedCamera, Stats, Uncoverable, PLAN_FORMAT};
 use crate::model::{PoseTolerance, Scenario};
-use crate::set_cover::{exact, greedy, near_optimal, CandidateSet, Effort};
+use crate::set_cover::{exact, greedy, near_optimal_in_windows, CandidateSet, Effort};
 use crate::sweep::{Configuration, Found, HeadingRule, SweepScratch};
 
 mod swept;
+use glam::DVec2;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -343,30 +344,32 @@ impl Selector {
 
     /// Choose from `sets` over `universe` elements: `greedy()` for [`Selector::Greedy`] (each
     /// planner has its own), the Lagrangian search for [`Selector::NearOptimal`] (or `greedy()`'s
-    /// cover where that has fewer sets), the integer program for [`Selector::Exact`].
+    /// cover where that has fewer sets; large parts solved in the elements' `window`s, see
+    /// [`windows`]), the integer program for [`Selector::Exact`].
     ///
     /// ```
     /// use argus_core::planner::Selector;
     /// use argus_core::set_cover::{greedy, CandidateSet};
     /// let sets = [&[0, 1][..], &[1, 2], &[0], &[2]].map(|e| CandidateSet { elements: e, cost: 0.0 });
     /// let exact = Selector::Exact { time_limit: None };
-    /// let (chosen, bound, optimal) = exact.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// let (chosen, bound, optimal) = exact.choose(3, &sets, &[], || greedy(3, &sets)).unwrap();
     /// assert_eq!((chosen.len(), bound, optimal), (2, Some(2), Some(true)));
-    /// let (chosen, bound, _) = Selector::Greedy.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// let (chosen, bound, _) = Selector::Greedy.choose(3, &sets, &[], || greedy(3, &sets)).unwrap();
     /// assert_eq!((chosen.len(), bound), (2, None));
-    /// let near = Selector::NearOptimal.choose(3, &sets, || greedy(3, &sets)).unwrap();
+    /// let near = Selector::NearOptimal.choose(3, &sets, &[], || greedy(3, &sets)).unwrap();
     /// assert_eq!((near.0.len(), near.1, near.2), (2, Some(2), Some(true)));
     /// ```
     pub fn choose(
         self,
         universe: usize,
         sets: &[CandidateSet<'_>],
+        window: &[u32],
         greedy: impl FnOnce() -> Vec<usize>,
     ) -> Result<Selection, PlanError> {
         match self {
             Selector::Greedy => Ok((greedy(), None, None)),
             Selector::NearOptimal => {
-                let near = near_optimal(universe, sets, Effort::default());
+                let near = near_optimal_in_windows(universe, sets, Effort::default(), window);
                 let plain = greedy();
                 let chosen = if plain.len() < near.chosen.len() {
                     plain
@@ -433,7 +436,9 @@ fn select_with(
         })
         .collect();
     let n = scenario.targets.len();
-    let (chosen, lower_bound, optimal) = selector.choose(n, &sets, || greedy(n, &sets))?;
+    let midpoints: Vec<DVec2> = scenario.targets.iter().map(|t| t.midpoint()).collect();
+    let (chosen, lower_bound, optimal) =
+        selector.choose(n, &sets, &windows(&midpoints), || greedy(n, &sets))?;
 
     // Every cover set is among the distinct ones.
     let mut coverable = vec![false; scenario.targets.len()];
@@ -519,6 +524,41 @@ fn select_with(
         set_system,
     };
     Ok((plan, trace))
+}
+
+/// Targets per window, on average, when a large set system is solved window by window.
+pub const WINDOW_TARGETS: usize = 400;
+
+/// The window of each point for [`crate::set_cover::near_optimal_in_windows`]: square tiles of
+/// the points' bounding box, sized to hold [`WINDOW_TARGETS`] points on average, numbered row
+/// by row.
+///
+/// ```
+/// use argus_core::planner::windows;
+/// use glam::DVec2;
+/// let points: Vec<DVec2> = (0..1600).map(|k| DVec2::new((k % 40) as f64, (k / 40) as f64)).collect();
+/// let w = windows(&points);
+/// assert_eq!(w.iter().max(), Some(&3)); // four tiles of 20 × 20 points
+/// assert_eq!((w[0], w[39], w[1599]), (0, 1, 3));
+/// ```
+pub fn windows(points: &[DVec2]) -> Vec<u32> {
+    let (lo, hi) = points.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), &p| (lo.min(p), hi.max(p)),
+    );
+    let extent = (hi - lo).max(DVec2::splat(1e-9));
+    let tiles = (points.len() as f64 / WINDOW_TARGETS as f64).max(1.0);
+    let side = (extent.x * extent.y / tiles).sqrt().max(1e-9);
+    let columns = (extent.x / side).ceil().max(1.0) as u32;
+    let rows = (extent.y / side).ceil().max(1.0) as u32;
+    points
+        .iter()
+        .map(|&p| {
+            let cell = ((p - lo) / side).floor();
+            let (c, r) = (cell.x as u32, cell.y as u32);
+            r.min(rows - 1) * columns + c.min(columns - 1)
+        })
+        .collect()
 }
 
 /// Why no configuration covers target `t`: its BCPF is empty, or every candidate that could see

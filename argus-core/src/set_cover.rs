@@ -6,8 +6,8 @@
 //! gains the one with the least cost (the configurations' total deviation f1), then the lowest
 //! index, so the result is deterministic. Gains are kept exact: an inverted index (element →
 //! the sets holding it) lowers the gain of every set holding an element as it gets covered, and
-//! a lazy heap (gains only fall) finds each round's best in logarithmic time, so the selection
-//! is the plain greedy's in O(nnz log n) in all. Greedy over a comprehensive set system is
+//! a bucket queue (gains only fall, one at a time) finds each round's best, so the selection is
+//! the plain greedy's in O(nnz + n log n) in all. Greedy over a comprehensive set system is
 //! within `H(n) ≤ 1 + ln n` of the optimum (Chvátal 1979). A final reverse-delete pass drops any
 //! chosen set that the later choices made redundant (which only lowers the count, so the bound
 //! still holds).
@@ -15,13 +15,13 @@
 mod exact;
 mod lagrangian;
 mod local_search;
+mod windows;
 
 pub use exact::{exact, ExactCover, ExactError, SOLVER};
-pub use lagrangian::{near_optimal, Cover, Effort};
+pub use lagrangian::{near_optimal, near_optimal_in_windows, Cover, Effort};
+pub use windows::SPLIT;
 
 use crate::order;
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 
 /// A set to choose from: the elements it covers and its tie-breaking cost.
 #[derive(Debug, Clone, Copy)]
@@ -64,39 +64,62 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         }
     }
     let mut gain: Vec<u32> = sets.iter().map(|s| s.elements.len() as u32).collect();
-    // Costs in the order of `f64::total_cmp`, as integers.
-    let cost: Vec<u64> = sets.iter().map(|s| order::key(s.cost)).collect();
+    // Each set's rank among all by (cost, index): among equal gains the least rank wins.
+    let mut by_rank: Vec<(u64, u32)> = sets
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (order::key(s.cost), i as u32))
+        .collect();
+    by_rank.sort_unstable();
+    let mut rank = vec![0u32; sets.len()];
+    for (r, &(_, i)) in by_rank.iter().enumerate() {
+        rank[i as usize] = r as u32;
+    }
     let mut covered = vec![false; universe];
     // Elements some set covers: once they are all covered the rest gain nothing.
     let mut uncovered = (0..universe).filter(|&e| start[e + 1] > start[e]).count();
-    // The most gain, then the least cost, then the first index, on top. Gains only fall, so
-    // an entry whose gain is stale is pushed back with the gain it has now; the entry on top
-    // with its gain up to date is the best set.
-    let mut heap: BinaryHeap<(u32, Reverse<(u64, usize)>)> = (0..sets.len())
-        .filter(|&i| gain[i] > 0)
-        .map(|i| (gain[i], Reverse((cost[i], i))))
-        .collect();
-    let mut chosen = Vec::new();
-    while uncovered > 0 {
-        let Some((stored, Reverse((_, best)))) = heap.pop() else {
-            break;
-        };
-        if stored != gain[best] {
-            if gain[best] > 0 {
-                heap.push((gain[best], Reverse((cost[best], best))));
-            }
-            continue;
+    // A bucket queue: `buckets[g]` holds the ranks of the sets whose gain was g when it was
+    // filled. Gains only fall, one at a time, so while the best gain is g no set gains more,
+    // each set enters a bucket once per gain it passes through, and `buckets[g]`, sorted when
+    // the search reaches it, lists the sets of gain g by rank (those that fell below g since
+    // are skipped).
+    let top = gain.iter().copied().max().unwrap_or(0) as usize;
+    let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); top + 1];
+    for &(_, i) in &by_rank {
+        let g = gain[i as usize] as usize;
+        if g > 0 {
+            buckets[g].push(rank[i as usize]);
         }
-        for &e in sets[best].elements {
-            if !std::mem::replace(&mut covered[e as usize], true) {
-                uncovered -= 1;
-                let (lo, hi) = (start[e as usize] as usize, start[e as usize + 1] as usize);
-                for &h in &holders[lo..hi] {
-                    gain[h as usize] -= 1;
+    }
+    let mut chosen = Vec::new();
+    let mut level = top;
+    while uncovered > 0 && level > 0 {
+        let mut bucket = std::mem::take(&mut buckets[level]);
+        bucket.sort_unstable();
+        for r in bucket {
+            let best = by_rank[r as usize].1 as usize;
+            if gain[best] as usize != level {
+                continue;
+            }
+            for &e in sets[best].elements {
+                if !std::mem::replace(&mut covered[e as usize], true) {
+                    uncovered -= 1;
+                    let (lo, hi) = (start[e as usize] as usize, start[e as usize + 1] as usize);
+                    for &h in &holders[lo..hi] {
+                        let g = &mut gain[h as usize];
+                        *g -= 1;
+                        if *g > 0 && h as usize != best {
+                            buckets[*g as usize].push(rank[h as usize]);
+                        }
+                    }
                 }
             }
+            chosen.push(best);
+            if uncovered == 0 {
+                break;
+            }
         }
-        chosen.push(best);
+        level -= 1;
     }
     drop_redundant(universe, sets, chosen)
 }

@@ -23,6 +23,7 @@
 //! whatever the thread count.
 
 use super::local_search::row_weighting;
+use super::windows::solve_in_windows;
 use super::{greedy, CandidateSet};
 use crate::order;
 use rayon::prelude::*;
@@ -91,6 +92,31 @@ pub struct Cover {
 /// assert!(best.optimal && best.lower_bound == 2);
 /// ```
 pub fn near_optimal(universe: usize, sets: &[CandidateSet<'_>], effort: Effort) -> Cover {
+    near_optimal_in_windows(universe, sets, effort, &[])
+}
+
+/// [`near_optimal`], a part of more than [`SPLIT`](super::SPLIT) elements solved window by window
+/// ([`super::windows`]): `window[e]` names the window of element `e` (elements of a window
+/// should lie near one another), for every element, or `window` is empty and no part is
+/// split.
+///
+/// ```
+/// use argus_core::set_cover::{near_optimal_in_windows, CandidateSet, Effort, SPLIT};
+/// // A long row of elements, each set covering three neighbours: ten windows along it.
+/// let n = 3 * SPLIT;
+/// let owned: Vec<Vec<u32>> = (0..n as u32 - 2).map(|e| vec![e, e + 1, e + 2]).collect();
+/// let sets: Vec<_> = owned.iter().map(|e| CandidateSet { elements: e, cost: 0.0 }).collect();
+/// let window: Vec<u32> = (0..n).map(|e| (10 * e / n) as u32).collect();
+/// let cover = near_optimal_in_windows(n, &sets, Effort::default(), &window);
+/// assert!(cover.lower_bound <= n / 3 && n / 3 <= cover.chosen.len());
+/// assert!(cover.chosen.len() <= n / 3 + 10, "{} sets", cover.chosen.len());
+/// ```
+pub fn near_optimal_in_windows(
+    universe: usize,
+    sets: &[CandidateSet<'_>],
+    effort: Effort,
+    window: &[u32],
+) -> Cover {
     let parts = parts(universe, sets);
     let solved: Vec<(Vec<usize>, usize, bool)> = parts
         .par_iter()
@@ -98,9 +124,12 @@ pub fn near_optimal(universe: usize, sets: &[CandidateSet<'_>], effort: Effort) 
             // A set inside another is never needed: the part keeps the others.
             let kept = undominated(sets, &part.sets, universe);
             let local: Vec<CandidateSet<'_>> = kept.iter().map(|&s| sets[s]).collect();
-            let (chosen, bound, optimal) = solve_part(&local, &part.elements, effort);
-            let chosen = chosen.into_iter().map(|k| kept[k]).collect();
-            (chosen, bound, optimal)
+            let solved = (!window.is_empty())
+                .then(|| solve_in_windows(&local, &part.elements, window, effort))
+                .flatten()
+                .unwrap_or_else(|| solve_part(&local, &part.elements, effort));
+            let chosen = solved.chosen.into_iter().map(|k| kept[k]).collect();
+            (chosen, solved.bound, solved.optimal)
         })
         .collect();
     let lower_bound = solved.iter().map(|s| s.1).sum();
@@ -176,9 +205,14 @@ fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
     parts
 }
 
-/// Of `among` (ascending, none empty), the sets not inside another one (of equal sets the cheapest, then
-/// the first), ascending. Each set, largest first, is compared only with the kept sets holding
-/// its least-held element.
+/// Of `among` (ascending, none empty), the sets not inside another one (of equal sets the
+/// cheapest, then the first), ascending.
+///
+/// Rank the sets by size (largest first), then cost, then index: a set can only lie inside
+/// one ranked before it, and it is dropped exactly when some set ranked before it holds all its
+/// elements (inclusion is transitive, so that set need not be kept itself). Each element lists
+/// its holders by rank; a set is compared only with the holders ranked before it of its
+/// least-held element, first by a 64-bit signature of their elements, then element by element. Each set's question is its own, so the sets are asked in parallel.
 pub(super) fn undominated(
     sets: &[CandidateSet<'_>],
     among: &[usize],
@@ -193,38 +227,76 @@ pub(super) fn undominated(
             .then(sets[a].cost.total_cmp(&sets[b].cost))
             .then(a.cmp(&b))
     });
-    let sorted = |s: usize| -> Vec<u32> {
-        let mut e = sets[s].elements.to_vec();
-        e.sort_unstable();
-        e
-    };
-    // Per element, the kept sets holding it (as indices into `elements`).
-    let mut holding: Vec<Vec<u32>> = vec![Vec::new(); universe];
-    let mut elements: Vec<Vec<u32>> = Vec::new();
-    let mut kept = Vec::new();
-    for s in order {
-        let mine = sorted(s);
-        // Only a kept set holding every element of this one can hold it: look among the
-        // holders of its least-held element.
-        let rarest = *mine
-            .iter()
-            .min_by_key(|&&e| holding[e as usize].len())
-            .expect("no empty sets among them");
-        let inside = holding[rarest as usize].iter().any(|&k| {
-            let big = &elements[k as usize];
-            mine.iter().all(|e| big.binary_search(e).is_ok())
-        });
-        if inside {
-            continue;
-        }
-        for &e in &mine {
-            holding[e as usize].push(elements.len() as u32);
-        }
-        elements.push(mine);
-        kept.push(s);
+    // The ranked sets' elements, ascending, in compressed rows.
+    let mut start = Vec::with_capacity(order.len() + 1);
+    start.push(0usize);
+    let mut elements: Vec<u32> = Vec::new();
+    for &s in &order {
+        let from = elements.len();
+        elements.extend_from_slice(sets[s].elements);
+        elements[from..].sort_unstable();
+        start.push(elements.len());
     }
+    let of = |r: usize| &elements[start[r]..start[r + 1]];
+    let signature = |e: &[u32]| {
+        e.iter().fold(0u64, |sig, &x| {
+            sig | 1 << ((x as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 58)
+        })
+    };
+    let signatures: Vec<u64> = (0..order.len()).map(|r| signature(of(r))).collect();
+    // Per element, its holders' ranks, ascending.
+    let mut hstart = vec![0usize; universe + 1];
+    for &e in &elements {
+        hstart[e as usize + 1] += 1;
+    }
+    for e in 0..universe {
+        hstart[e + 1] += hstart[e];
+    }
+    let mut holders = vec![0u32; elements.len()];
+    let mut next = hstart.clone();
+    for r in 0..order.len() {
+        for &e in of(r) {
+            holders[next[e as usize]] = r as u32;
+            next[e as usize] += 1;
+        }
+    }
+    // The holders' signatures beside them, so that a scan reads two arrays in order.
+    let held_signatures: Vec<u64> = holders.iter().map(|&h| signatures[h as usize]).collect();
+    let dominated = |r: usize| -> bool {
+        let mine = of(r);
+        let Some(&rarest) = mine
+            .iter()
+            .min_by_key(|&&e| hstart[e as usize + 1] - hstart[e as usize])
+        else {
+            return false;
+        };
+        let (lo, hi) = (hstart[rarest as usize], hstart[rarest as usize + 1]);
+        let sig = signatures[r];
+        holders[lo..hi]
+            .iter()
+            .zip(&held_signatures[lo..hi])
+            .take_while(|&(&h, _)| (h as usize) < r)
+            .any(|(&h, &theirs)| sig & !theirs == 0 && contains(of(h as usize), mine))
+    };
+    let mut kept: Vec<usize> = (0..order.len())
+        .into_par_iter()
+        .filter(|&r| !dominated(r))
+        .map(|r| order[r])
+        .collect();
     kept.sort_unstable();
     kept
+}
+
+/// Whether ascending `big` holds every element of ascending `small`.
+fn contains(big: &[u32], small: &[u32]) -> bool {
+    let mut rest = big;
+    small.iter().all(|e| match rest.binary_search(e) {
+        Ok(k) => {
+            rest = &rest[k + 1..];
+            true
+        }
+        Err(_) => false,
+    })
 }
 
 /// The sets of one part as compressed rows over local element indices.
@@ -239,7 +311,7 @@ pub(super) struct System {
 }
 
 impl System {
-    fn new(sets: &[CandidateSet<'_>], elements: &[u32]) -> System {
+    pub(super) fn new(sets: &[CandidateSet<'_>], elements: &[u32]) -> System {
         let local = |e: u32| elements.binary_search(&e).expect("an element of the part") as u32;
         let mut start = vec![0];
         let mut flat = Vec::new();
@@ -290,17 +362,88 @@ impl System {
     pub(super) fn holding(&self, e: usize) -> &[u32] {
         &self.holders[self.hstart[e]..self.hstart[e + 1]]
     }
+
+    pub(super) fn cost(&self, s: usize) -> f64 {
+        self.cost[s]
+    }
 }
 
 /// Guard subtracted from the Lagrangian value before rounding it up to a bound.
 const BOUND_GUARD: f64 = 1e-6;
 
-/// Solve one part: its chosen sets (local indices), its lower bound, whether proven.
-fn solve_part(
-    sets: &[CandidateSet<'_>],
-    elements: &[u32],
-    effort: Effort,
-) -> (Vec<usize>, usize, bool) {
+/// A part's solution: its chosen sets (local indices), its lower bound, whether proven, and
+/// the multipliers of the best Lagrangian value found (one per element of the part).
+pub(super) struct Solved {
+    pub(super) chosen: Vec<usize>,
+    pub(super) bound: usize,
+    pub(super) optimal: bool,
+    pub(super) lambda: Vec<f64>,
+}
+
+/// The Lagrangian value `L(λ)`, and into `reduced` each set's reduced cost `1 − Σ_{e∈s} λ_e`.
+pub(super) fn lagrangian(sys: &System, lambda: &[f64], reduced: &mut [f64]) -> f64 {
+    let mut value: f64 = lambda.iter().sum();
+    for (s, r) in reduced.iter_mut().enumerate() {
+        *r = 1.0 - sys.of(s).iter().map(|&e| lambda[e as usize]).sum::<f64>();
+        if *r < 0.0 {
+            value += *r;
+        }
+    }
+    value
+}
+
+/// The bound a Lagrangian value gives: `⌈value⌉`, less [`BOUND_GUARD`], at least 1.
+pub(super) fn bound_of(value: f64) -> usize {
+    (value - BOUND_GUARD).ceil().max(1.0) as usize
+}
+
+/// One subgradient step from `lambda` (whose value is `value` and reduced costs `reduced`)
+/// towards the multipliers of an upper bound `upper`, scaled by `step`; `false` when the
+/// subgradient is zero (λ is optimal).
+pub(super) fn subgradient_step(
+    sys: &System,
+    lambda: &mut [f64],
+    reduced: &[f64],
+    value: f64,
+    upper: usize,
+    step: f64,
+) -> bool {
+    // The subgradient: 1 less how often each element is covered by the negative sets.
+    let mut count = vec![0i64; lambda.len()];
+    for (s, &r) in reduced.iter().enumerate() {
+        if r < 0.0 {
+            for &e in sys.of(s) {
+                count[e as usize] += 1;
+            }
+        }
+    }
+    let g: Vec<f64> = count
+        .iter()
+        .zip(lambda.iter())
+        .map(|(&c, &l)| {
+            let g = 1.0 - c as f64;
+            // A multiplier at zero that would go negative stays put (Beasley 1990).
+            if l <= 0.0 && g < 0.0 {
+                0.0
+            } else {
+                g
+            }
+        })
+        .collect();
+    let norm: f64 = g.iter().map(|g| g * g).sum();
+    if norm == 0.0 {
+        // The negative sets cover every element exactly once.
+        return false;
+    }
+    let t = step * (1.05 * upper as f64 - value).max(1e-3) / norm;
+    for (l, g) in lambda.iter_mut().zip(&g) {
+        *l = (*l + t * g).max(0.0);
+    }
+    true
+}
+
+/// Solve one part (`elements` ascending, the sets' elements among them).
+pub(super) fn solve_part(sets: &[CandidateSet<'_>], elements: &[u32], effort: Effort) -> Solved {
     let sys = System::new(sets, elements);
     let m = sys.len();
     let local: Vec<CandidateSet<'_>> = (0..sys.sets())
@@ -310,10 +453,6 @@ fn solve_part(
         })
         .collect();
     let mut best = improve(&sys, greedy(m, &local));
-    let mut bound = 1usize;
-    if best.len() <= bound {
-        return (best, bound, true);
-    }
     // λ starts at the least 1/|s| over each element's holders (Beasley 1990).
     let mut lambda: Vec<f64> = (0..m)
         .map(|e| {
@@ -323,8 +462,17 @@ fn solve_part(
                 .fold(f64::INFINITY, f64::min)
         })
         .collect();
+    let mut best_lambda = lambda.clone();
+    let mut bound = 1usize;
+    if best.len() <= bound {
+        return Solved {
+            chosen: best,
+            bound,
+            optimal: true,
+            lambda: best_lambda,
+        };
+    }
     let mut reduced = vec![0.0; sys.sets()];
-    let mut count = vec![0i64; m];
     let mut step = 2.0;
     let mut best_value = f64::NEG_INFINITY;
     let mut since_better = 0;
@@ -336,17 +484,12 @@ fn solve_part(
     let covers = (effort.work / (10 * nnz)).clamp(3, effort.covers.max(3));
     let every = steps.div_ceil(covers).max(1);
     for k in 0..steps {
-        let mut value: f64 = lambda.iter().sum();
-        for (s, r) in reduced.iter_mut().enumerate() {
-            *r = 1.0 - sys.of(s).iter().map(|&e| lambda[e as usize]).sum::<f64>();
-            if *r < 0.0 {
-                value += *r;
-            }
-        }
+        let value = lagrangian(&sys, &lambda, &mut reduced);
         if value > best_value + 1e-9 {
             best_value = value;
             since_better = 0;
-            bound = bound.max((value - BOUND_GUARD).ceil().max(1.0) as usize);
+            bound = bound.max(bound_of(value));
+            best_lambda.copy_from_slice(&lambda);
         } else {
             since_better += 1;
             if since_better >= 20 {
@@ -363,36 +506,8 @@ fn solve_part(
         if best.len() <= bound || step < 1e-4 {
             break;
         }
-        // The subgradient: 1 less how often each element is covered by the negative sets.
-        count.iter_mut().for_each(|c| *c = 0);
-        for (s, &r) in reduced.iter().enumerate() {
-            if r < 0.0 {
-                for &e in sys.of(s) {
-                    count[e as usize] += 1;
-                }
-            }
-        }
-        let g: Vec<f64> = count
-            .iter()
-            .zip(&lambda)
-            .map(|(&c, &l)| {
-                let g = 1.0 - c as f64;
-                // A multiplier at zero that would go negative stays put (Beasley 1990).
-                if l <= 0.0 && g < 0.0 {
-                    0.0
-                } else {
-                    g
-                }
-            })
-            .collect();
-        let norm: f64 = g.iter().map(|g| g * g).sum();
-        if norm == 0.0 {
-            // The negative sets cover every element exactly once: λ is optimal.
+        if !subgradient_step(&sys, &mut lambda, &reduced, value, best.len(), step) {
             break;
-        }
-        let t = step * (1.05 * best.len() as f64 - value).max(1e-3) / norm;
-        for (l, g) in lambda.iter_mut().zip(&g) {
-            *l = (*l + t * g).max(0.0);
         }
     }
     if best.len() > bound {
@@ -406,8 +521,12 @@ fn solve_part(
             ),
         );
     }
-    let optimal = best.len() <= bound;
-    (best, bound, optimal)
+    Solved {
+        optimal: best.len() <= bound,
+        chosen: best,
+        bound,
+        lambda: best_lambda,
+    }
 }
 
 /// Whether cover `a` beats cover `b`: fewer sets, then less total cost.
@@ -468,7 +587,7 @@ fn from_multipliers(sys: &System, lambda: &[f64]) -> Vec<usize> {
 /// more chosen sets by one unchosen set holding every element only they cover, in passes over
 /// every such move (the largest first, each checked anew against the cover as it is then),
 /// until a pass finds none.
-fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
+pub(super) fn improve(sys: &System, mut chosen: Vec<usize>) -> Vec<usize> {
     let mut count = vec![0u32; sys.len()];
     for &s in &chosen {
         for &e in sys.of(s) {
@@ -662,5 +781,31 @@ mod tests {
         assert_eq!(cover.chosen.len(), 4);
         assert_eq!(cover.lower_bound, 4);
         assert!(cover.optimal);
+    }
+
+    /// The kept sets are exactly those no other set contains (of equal sets, the cheapest and
+    /// then the first), by comparing every pair.
+    #[test]
+    fn undominated_keeps_exactly_the_sets_no_other_contains() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+        for _ in 0..300 {
+            let universe = rng.random_range(1..12);
+            let owned = random_sets(&mut rng, universe, 1..40, 1..5, &[0.0, 1.0]);
+            let sets = candidate_sets(&owned);
+            let among: Vec<usize> = (0..sets.len())
+                .filter(|&s| !owned[s].0.is_empty())
+                .collect();
+            let inside = |a: usize, b: usize| owned[a].0.iter().all(|e| owned[b].0.contains(e));
+            let beats = |b: usize, a: usize| {
+                let (x, y) = (&owned[b], &owned[a]);
+                x.0.len() > y.0.len() || (x.0.len() == y.0.len() && (x.1, b) < (y.1, a))
+            };
+            let expected: Vec<usize> = among
+                .iter()
+                .copied()
+                .filter(|&a| !among.iter().any(|&b| b != a && inside(a, b) && beats(b, a)))
+                .collect();
+            assert_eq!(undominated(&sets, &among, universe), expected, "{owned:?}");
+        }
     }
 }
