@@ -364,13 +364,16 @@ impl Selector {
         universe: usize,
         sets: &[CandidateSet<'_>],
         window: &[u32],
-        greedy: impl FnOnce() -> Vec<usize>,
+        greedy: impl FnOnce() -> Vec<usize> + Send,
     ) -> Result<Selection, PlanError> {
         match self {
             Selector::Greedy => Ok((greedy(), None, None)),
             Selector::NearOptimal => {
-                let near = near_optimal_in_windows(universe, sets, Effort::default(), window);
-                let plain = greedy();
+                // Greedy, one thread, beside the search.
+                let (near, plain) = rayon::join(
+                    || near_optimal_in_windows(universe, sets, Effort::default(), window),
+                    greedy,
+                );
                 let chosen = if plain.len() < near.chosen.len() {
                     plain
                 } else {

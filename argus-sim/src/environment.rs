@@ -135,6 +135,14 @@ impl Environment {
         CLEARANCE_M + GNSS_SIGMAS * self.gnss_sigma_m
     }
 
+    /// The environment `fleet.environment` describes, calm without one.
+    pub fn of(fleet: &argus_core::model::Fleet) -> Environment {
+        fleet
+            .environment
+            .as_ref()
+            .map_or(Environment::CALM, Environment::from_spec)
+    }
+
     /// A scenario's `fleet.environment` over the consumer-grade defaults of
     /// [`Environment::gnss`]`(0.5)`.
     ///

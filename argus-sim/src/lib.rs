@@ -6,6 +6,8 @@
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
 //! - [`mission`]: each drone's tasks: climb-over paths, captures, landing;
+//! - [`route()`]: a fixed fleet's routes over a plan's cameras (`argus-mtsp`, legs priced as
+//!   the drones fly them);
 //! - [`setpoint`]: braking into corners and goals, separation between flying drones;
 //! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy, what the
 //!   fleet covers over time;
@@ -13,11 +15,37 @@
 //!   handover, local tracking.
 //!
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
+//!
+//! Plan, route a fixed fleet and fly it:
+//!
+//! ```
+//! use argus_core::model::Fleet;
+//! use argus_core::{plan, Camera, PlanOptions, Scenario, Target};
+//! use argus_sim::{route, simulate, Environment, SimOptions};
+//! use glam::DVec2;
+//! # let scenario = Scenario {
+//! #     name: "one".into(),
+//! #     camera: Camera::new_deg(60.0, 10.0),
+//! #     targets: vec![Target::facing_left("t1", DVec2::new(6.0, 4.0), DVec2::new(7.0, 4.0))],
+//! #     obstacles: vec![],
+//! #     fleet: None,
+//! #     altitudes: Default::default(),
+//! #     tracks: Vec::new(),
+//! # };
+//! let fleet = Fleet { altitude: 2.0, dwell_s: 1.0, ..Fleet::with_drones(1) };
+//! let mut plan = plan(&scenario, &PlanOptions::default()).unwrap();
+//! plan.routes = route(&scenario, &plan, &fleet, 1).unwrap().routes;
+//! let options = SimOptions::for_fleet(&fleet, Environment::of(&fleet));
+//! let report = simulate(&scenario, &plan, &options).unwrap();
+//! assert!(report.completed && report.collisions.is_empty());
+//! assert_eq!(report.captures.len(), 1); // the shot, checked from the pose the drone had
+//! ```
 
 pub mod controller;
 pub mod environment;
 mod fleet;
 pub mod mission;
+pub mod route;
 pub mod setpoint;
 pub mod simulate;
 pub mod surveil;
@@ -25,6 +53,7 @@ pub mod vehicle;
 
 pub use controller::Gains;
 pub use environment::Environment;
+pub use route::{route, RouteError, Routing};
 pub use simulate::{
     simulate, simulate_with_progress, surveil, Capture, CoverageSample, Event, Progress, Replan,
     Sample, SimOptions, SimReport,

@@ -77,6 +77,34 @@ impl Default for SimOptions {
 }
 
 impl SimOptions {
+    /// Options to fly `fleet` (its speed, yaw rate, altitude, dwell, depot and vehicle) in
+    /// `environment`, with [`Gains::windy`] where the wind blows; the rest at their defaults.
+    ///
+    /// ```
+    /// use argus_core::model::Fleet;
+    /// use argus_sim::{Environment, SimOptions};
+    /// let fleet = Fleet::with_drones(3);
+    /// let options = SimOptions::for_fleet(&fleet, Environment::of(&fleet));
+    /// assert_eq!((options.speed_mps, options.depot), (fleet.speed_mps, fleet.depot));
+    /// ```
+    pub fn for_fleet(fleet: &argus_core::model::Fleet, environment: Environment) -> SimOptions {
+        SimOptions {
+            gains: if environment.windy() {
+                Gains::windy()
+            } else {
+                Gains::default()
+            },
+            environment,
+            speed_mps: fleet.speed_mps,
+            yaw_rate: fleet.yaw_rate,
+            altitude: fleet.altitude,
+            dwell_s: fleet.dwell_s,
+            depot: fleet.depot,
+            vehicle: Vehicle::from_spec(&fleet.vehicle),
+            ..SimOptions::default()
+        }
+    }
+
     /// The take-off pads: from the depot eastwards, as far apart as the environment's
     /// navigation error needs ([`Environment::pad_spacing_m`]).
     pub fn pads(&self) -> Pads {

@@ -555,10 +555,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         }
     }
     // The scenario's environment, then the flags over it.
-    let mut environment = fleet
-        .environment
-        .as_ref()
-        .map_or(Environment::CALM, Environment::from_spec);
+    let mut environment = Environment::of(&fleet);
     if let Some(sigma) = args.gnss {
         environment = Environment {
             gnss_sigma_m: sigma,
@@ -575,20 +572,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<Output, CliError> {
         environment.seed = seed;
     }
     let options = argus_sim::SimOptions {
-        environment,
-        gains: if environment.windy() {
-            argus_sim::Gains::windy()
-        } else {
-            argus_sim::Gains::default()
-        },
-        speed_mps: fleet.speed_mps,
-        yaw_rate: fleet.yaw_rate,
-        altitude: fleet.altitude,
-        dwell_s: fleet.dwell_s,
-        depot: fleet.depot,
         failures: args.failures.clone(),
-        vehicle: argus_sim::Vehicle::from_spec(&fleet.vehicle),
-        ..Default::default()
+        ..argus_sim::SimOptions::for_fleet(&fleet, environment)
     };
     if scenario.moving() {
         watch(args, &scenario, &fleet, options)

@@ -211,8 +211,9 @@ fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
 /// Rank the sets by size (largest first), then cost, then index: a set can only lie inside
 /// one ranked before it, and it is dropped exactly when some set ranked before it holds all its
 /// elements (inclusion is transitive, so that set need not be kept itself). Each element lists
-/// its holders by rank; a set is compared only with the holders ranked before it of its
-/// least-held element, first by a 64-bit signature of their elements, then element by element. Each set's question is its own, so the sets are asked in parallel.
+/// its holders by rank; a set is compared only with the holders ranked before it of whichever
+/// of its elements has the fewest such, first by a 64-bit signature of their elements, then
+/// element by element. Each set's question is its own, so the sets are asked in parallel.
 pub(super) fn undominated(
     sets: &[CandidateSet<'_>],
     among: &[usize],
@@ -253,29 +254,35 @@ pub(super) fn undominated(
         hstart[e + 1] += hstart[e];
     }
     let mut holders = vec![0u32; elements.len()];
+    // Beside each element of each set, how many holders of that element rank before the set.
+    let mut before = vec![0u32; elements.len()];
     let mut next = hstart.clone();
     for r in 0..order.len() {
-        for &e in of(r) {
-            holders[next[e as usize]] = r as u32;
-            next[e as usize] += 1;
+        for k in start[r]..start[r + 1] {
+            let e = elements[k] as usize;
+            holders[next[e]] = r as u32;
+            before[k] = (next[e] - hstart[e]) as u32;
+            next[e] += 1;
         }
     }
     // The holders' signatures beside them, so that a scan reads two arrays in order.
     let held_signatures: Vec<u64> = holders.iter().map(|&h| signatures[h as usize]).collect();
     let dominated = |r: usize| -> bool {
         let mine = of(r);
-        let Some(&rarest) = mine
+        // The element with the fewest holders ranked before this set.
+        let Some((k, &fewest)) = before[start[r]..start[r + 1]]
             .iter()
-            .min_by_key(|&&e| hstart[e as usize + 1] - hstart[e as usize])
+            .enumerate()
+            .min_by_key(|&(_, &b)| b)
         else {
             return false;
         };
-        let (lo, hi) = (hstart[rarest as usize], hstart[rarest as usize + 1]);
+        let lo = hstart[mine[k] as usize];
+        let hi = lo + fewest as usize;
         let sig = signatures[r];
         holders[lo..hi]
             .iter()
             .zip(&held_signatures[lo..hi])
-            .take_while(|&(&h, _)| (h as usize) < r)
             .any(|(&h, &theirs)| sig & !theirs == 0 && contains(of(h as usize), mine))
     };
     let mut kept: Vec<usize> = (0..order.len())
