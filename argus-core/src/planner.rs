@@ -123,6 +123,9 @@ pub enum PlanError {
     /// The exact set cover's solver failed.
     #[error("{0}")]
     Solver(String),
+    /// The scenario has heights ([`Scenario::is_3d`]): the 2D planner would drop them.
+    #[error("scenario \"{0}\" has heights: plan it in 3D with argus_3d::plan (argus plan --method slice)")]
+    ThreeD(String),
 }
 
 /// The BCPF sampling steps, as both planners check them: `eps_a` radians and `eps_r` metres,
@@ -168,7 +171,8 @@ pub fn check_time_limit(time_limit: Option<f64>) -> Result<(), PlanError> {
     }
 }
 
-/// Plan the fewest drones that fully cover every coverable target of `scenario`.
+/// Plan the fewest drones that fully cover every coverable target of `scenario`, a 2D scenario
+/// (one with heights is refused with [`PlanError::ThreeD`]: `argus_3d::plan` plans it).
 ///
 /// The result is deterministic: the same scenario and options give the same plan whatever the
 /// number of rayon threads.
@@ -191,6 +195,11 @@ pub fn check_time_limit(time_limit: Option<f64>) -> Result<(), PlanError> {
 /// let p = plan(&scenario, &PlanOptions::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);
 /// assert_eq!(p.cameras[0].covers, ["t1", "t2"]);
+///
+/// let mut tall = scenario.clone();
+/// tall.targets[0].height = Some(1.8);
+/// let refused = plan(&tall, &PlanOptions::default()).unwrap_err();
+/// assert!(refused.to_string().contains("argus_3d::plan"), "{refused}");
 /// ```
 pub fn plan(scenario: &Scenario, options: &PlanOptions) -> Result<Plan, PlanError> {
     // No trace is returned: its set system is not made.
@@ -255,6 +264,9 @@ pub fn plan_with(
     set_system: bool,
 ) -> Result<(Plan, Trace), PlanError> {
     let started = Instant::now();
+    if scenario.is_3d() {
+        return Err(PlanError::ThreeD(scenario.name.clone()));
+    }
     check_sampling(options.eps_a, options.eps_r)?;
     check_time_limit(options.time_limit)?;
     if !(options.grid_eps.is_finite() && options.grid_eps > 0.0) {
