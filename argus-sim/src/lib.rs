@@ -60,3 +60,9 @@ pub use simulate::{
 };
 pub use surveil::Surveillance;
 pub use vehicle::Vehicle;
+
+/// The README's "Library use" examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeExamples;
+
