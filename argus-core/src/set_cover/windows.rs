@@ -147,3 +147,50 @@ pub(super) fn solve_in_windows(
         lambda: best_lambda,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::SPLIT;
+    use crate::set_cover::testing::covered_and_coverable;
+    use crate::set_cover::{near_optimal_in_windows, CandidateSet, Effort};
+
+    /// A chain of greedy traps (each needs two sets; greedy takes three), linked into one part
+    /// by sets across neighbours that cannot save a set: the optimum is two per trap, so the
+    /// windowed bound must stay at or below it and the cover at or above it, covering all.
+    #[test]
+    fn windows_keep_the_bound_valid_and_the_cover_complete() {
+        let traps = SPLIT / 12 + 60;
+        let mut owned: Vec<(Vec<u32>, f64)> = Vec::new();
+        for k in 0..traps as u32 {
+            let e = |i: u32| 12 * k + i;
+            owned.push(((0..6).map(e).collect(), 0.0));
+            owned.push(((6..12).map(e).collect(), 0.0));
+            owned.push(([0, 1, 2, 3, 6, 7, 8, 9].map(e).to_vec(), 0.0));
+            owned.push(([4, 5, 10].map(e).to_vec(), 0.0));
+            if k + 1 < traps as u32 {
+                owned.push((vec![e(11), e(12)], 0.0));
+            }
+        }
+        let sets: Vec<CandidateSet<'_>> = owned
+            .iter()
+            .map(|(e, c)| CandidateSet {
+                elements: e,
+                cost: *c,
+            })
+            .collect();
+        let universe = 12 * traps;
+        // Windows of 25 traps along the chain.
+        let window: Vec<u32> = (0..universe).map(|e| (e / 300) as u32).collect();
+        let cover = near_optimal_in_windows(universe, &sets, Effort::default(), &window);
+        let optimum = 2 * traps;
+        assert!(cover.lower_bound <= optimum, "bound {}", cover.lower_bound);
+        assert!(cover.chosen.len() >= optimum);
+        assert!(
+            cover.chosen.len() <= optimum + optimum / 20,
+            "{}",
+            cover.chosen.len()
+        );
+        let (covered, all) = covered_and_coverable(&owned, &cover.chosen);
+        assert_eq!(covered, all);
+    }
+}
