@@ -66,7 +66,7 @@ impl Default for PlazaOptions {
 /// assert_eq!(f.targets.len(), 10);
 /// assert!(f.targets.iter().all(|t| t.height == Some(1.8)));
 /// ```
-pub fn plaza(o: &PlazaOptions) -> Result<ScenarioFile, String> {
+pub fn plaza(o: &PlazaOptions) -> Result<ScenarioFile, PlazaError> {
     let (aov, vertical, r_max) = o.camera;
     let checks = [
         ("size", o.size, o.size.is_finite() && o.size > 0.0),
@@ -80,17 +80,37 @@ pub fn plaza(o: &PlazaOptions) -> Result<ScenarioFile, String> {
         ("r_max", r_max, r_max.is_finite() && r_max > 0.0),
     ];
     if let Some((name, v, _)) = checks.iter().find(|c| !c.2) {
-        return Err(format!("{name} is {v}, out of range"));
+        return Err(PlazaError::OutOfRange {
+            option: name,
+            value: *v,
+        });
     }
     if let Some(v) = o.walk_mps.filter(|v| !(v.is_finite() && *v > 0.0)) {
-        return Err(format!("walking speed is {v}, expected a positive speed"));
+        return Err(PlazaError::WalkingSpeed(v));
     }
-    plaza_checked(o).ok_or_else(|| {
-        format!(
-            "cannot place everything apart in a {} m plaza; make it larger or emptier",
-            o.size
-        )
-    })
+    plaza_checked(o).ok_or(PlazaError::Crowded { size: o.size })
+}
+
+/// Why [`plaza`] made no scenario.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlazaError {
+    /// An option is out of its range.
+    #[error("{option} is {value}, out of range")]
+    OutOfRange {
+        /// The option (`size`, `group radius`, `aov`, `vertical aov`, `r_max`).
+        option: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The walking speed is not a positive number of metres a second.
+    #[error("walking speed is {0}, expected a positive speed")]
+    WalkingSpeed(f64),
+    /// Buildings, kiosks, walls and people do not fit apart.
+    #[error("cannot place everything apart in a {size} m plaza; make it larger or emptier")]
+    Crowded {
+        /// The plaza's side, m.
+        size: f64,
+    },
 }
 
 fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {

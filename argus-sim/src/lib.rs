@@ -65,4 +65,3 @@ pub use vehicle::Vehicle;
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]
 pub struct ReadmeExamples;
-

@@ -345,8 +345,16 @@ pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
 /// let open = argus_sim::mission::ceiling(&s, DVec2::new(-20.0, -5.0), DVec2::new(-5.0, -5.0));
 /// assert_eq!(open, Ok(0.0));
 /// ```
-pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, String> {
+pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, Unclimbable> {
     ceiling_within(scenario, a, b, CLEARANCE_M)
+}
+
+/// A way that passes an obstacle without a height: nothing tells how high to climb.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("obstacle {obstacle} has no height to climb over")]
+pub struct Unclimbable {
+    /// The obstacle's id.
+    pub obstacle: String,
 }
 
 /// [`ceiling`] keeping `clearance` metres (instead of [`CLEARANCE_M`]) from everything, for
@@ -356,7 +364,7 @@ pub fn ceiling_within(
     a: DVec2,
     b: DVec2,
     clearance: f64,
-) -> Result<f64, String> {
+) -> Result<f64, Unclimbable> {
     let way = Segment::new(a, b);
     let near = |s: &Segment| {
         segments_intersect(&way, s)
@@ -375,7 +383,11 @@ pub fn ceiling_within(
         if encloses || o.edges().any(|e| near(&e)) {
             match o.height {
                 Some(h) => top = top.max(h + clearance),
-                None => return Err(o.id.clone()),
+                None => {
+                    return Err(Unclimbable {
+                        obstacle: o.id.clone(),
+                    })
+                }
             }
         }
     }
@@ -407,10 +419,10 @@ pub fn path_within(
     clearance: f64,
 ) -> Result<Vec<DVec3>, MissionError> {
     let top = ceiling_within(scenario, a.truncate(), b.truncate(), clearance)
-        .map_err(|obstacle| MissionError::Unbounded {
+        .map_err(|e| MissionError::Unbounded {
             from: a.to_array(),
             to: b.to_array(),
-            obstacle,
+            obstacle: e.obstacle,
         })?
         .max(a.z.max(b.z));
     let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);

@@ -668,8 +668,10 @@ fn run(
                     text: format!("watch over after {:.1} s: every drone flies home", t),
                 });
             } else if !*ended && t >= *next {
-                let sets =
-                    (s.planner)(&now).map_err(|message| MissionError::Replan { t, message })?;
+                let sets = (s.planner)(&now).map_err(|e| MissionError::Replan {
+                    t,
+                    message: e.to_string(),
+                })?;
                 let mut fleet = Fleet {
                     tasks: &mut tasks,
                     phase: &mut phase,

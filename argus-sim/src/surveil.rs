@@ -13,7 +13,7 @@
 use crate::mission::{ceiling, path, polyline_length, up_across_down, MissionError, Task};
 use argus_core::file::SetSystem;
 use argus_core::geometry::normalize_signed;
-use argus_core::Scenario;
+use argus_core::{PlanError, Scenario};
 use glam::{DVec2, DVec3};
 
 /// How far a drone shifts from its configuration on its own to follow its targets, m.
@@ -35,7 +35,7 @@ pub const SLIDE_M: f64 = 8.0;
 
 /// The planner run at each replan: a scenario in, the configurations to choose from out (its
 /// set system), each of which covers what it says by the coverage predicate.
-pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, String> + Sync;
+pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, PlanError> + Sync;
 
 /// The default planner's configurations: those of BCPF sampling and the angular sweep in 2D,
 /// on a camera narrowed by [`argus_3d::Margin`]'s default (so that a drone a few centimetres
@@ -56,18 +56,15 @@ pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, String> + Sync;
 ///     }
 /// }
 /// ```
-pub fn default_planner(s: &Scenario) -> Result<SetSystem, String> {
+pub fn default_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
     if s.is_3d() {
-        argus_3d::plan_with_set_system(s, &argus_3d::Options::default())
-            .map(|(_, sets)| sets)
-            .map_err(|e| e.to_string())
+        argus_3d::plan_with_set_system(s, &argus_3d::Options::default()).map(|(_, sets)| sets)
     } else {
         let narrowed = Scenario {
             camera: argus_3d::Margin::default().narrow(&s.camera),
             ..s.clone()
         };
-        let (_, trace) = argus_core::plan_traced(&narrowed, &argus_core::PlanOptions::default())
-            .map_err(|e| e.to_string())?;
+        let (_, trace) = argus_core::plan_traced(&narrowed, &argus_core::PlanOptions::default())?;
         Ok(SetSystem::planar(s, &trace.set_system))
     }
 }

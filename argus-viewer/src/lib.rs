@@ -23,8 +23,21 @@ pub struct CliError {
     pub message: String,
 }
 
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for CliError {}
+
 impl CliError {
     /// Bad input: exit code 2.
+    ///
+    /// ```
+    /// let e = argus_viewer::CliError::input("--drones 0: at least one drone is needed");
+    /// assert_eq!((e.code, e.to_string().as_str()), (2, "--drones 0: at least one drone is needed"));
+    /// ```
     pub fn input(message: impl ToString) -> Self {
         CliError {
             code: 2,
