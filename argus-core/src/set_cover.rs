@@ -12,6 +12,7 @@
 //! chosen set that the later choices made redundant (which only lowers the count, so the bound
 //! still holds).
 
+mod dominance;
 mod exact;
 mod lagrangian;
 mod local_search;
@@ -45,24 +46,7 @@ pub struct CandidateSet<'a> {
 /// assert_eq!(greedy(5, &sets), vec![1, 3]);
 /// ```
 pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
-    // Element → the sets holding it, in compressed rows.
-    let mut start = vec![0u32; universe + 1];
-    for s in sets {
-        for &e in s.elements {
-            start[e as usize + 1] += 1;
-        }
-    }
-    for e in 0..universe {
-        start[e + 1] += start[e];
-    }
-    let mut holders = vec![0u32; start[universe] as usize];
-    let mut next = start.clone();
-    for (i, s) in sets.iter().enumerate() {
-        for &e in s.elements {
-            holders[next[e as usize] as usize] = i as u32;
-            next[e as usize] += 1;
-        }
-    }
+    let holders = Holders::new(universe, sets.iter().map(|s| s.elements));
     let mut gain: Vec<u32> = sets.iter().map(|s| s.elements.len() as u32).collect();
     // Each set's rank among all by (cost, index): among equal gains the least rank wins.
     let mut by_rank: Vec<(u64, u32)> = sets
@@ -77,7 +61,7 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
     }
     let mut covered = vec![false; universe];
     // Elements some set covers: once they are all covered the rest gain nothing.
-    let mut uncovered = (0..universe).filter(|&e| start[e + 1] > start[e]).count();
+    let mut uncovered = (0..universe).filter(|&e| !holders.of(e).is_empty()).count();
     // A bucket queue: `buckets[g]` holds the ranks of the sets whose gain was g when it was
     // filled. Gains only fall, one at a time, so while the best gain is g no set gains more,
     // each set enters a bucket once per gain it passes through, and `buckets[g]`, sorted when
@@ -104,8 +88,7 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
             for &e in sets[best].elements {
                 if !std::mem::replace(&mut covered[e as usize], true) {
                     uncovered -= 1;
-                    let (lo, hi) = (start[e as usize] as usize, start[e as usize + 1] as usize);
-                    for &h in &holders[lo..hi] {
+                    for &h in holders.of(e as usize) {
                         let g = &mut gain[h as usize];
                         *g -= 1;
                         if *g > 0 && h as usize != best {
@@ -122,6 +105,40 @@ pub fn greedy(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<usize> {
         level -= 1;
     }
     drop_redundant(universe, sets, chosen)
+}
+
+/// Element → the sets holding it, in compressed rows: set `holders.sets[holders.start[e]..
+/// holders.start[e + 1]]` hold element `e`, ascending.
+pub(crate) struct Holders {
+    pub(crate) start: Vec<usize>,
+    pub(crate) sets: Vec<u32>,
+}
+
+impl Holders {
+    /// The index of `rows`, each set's elements (all below `universe`) in set order.
+    pub(crate) fn new<'a>(universe: usize, rows: impl Iterator<Item = &'a [u32]> + Clone) -> Self {
+        let mut start = vec![0usize; universe + 1];
+        for &e in rows.clone().flatten() {
+            start[e as usize + 1] += 1;
+        }
+        for e in 0..universe {
+            start[e + 1] += start[e];
+        }
+        let mut sets = vec![0u32; start[universe]];
+        let mut next = start.clone();
+        for (s, row) in rows.enumerate() {
+            for &e in row {
+                sets[next[e as usize]] = s as u32;
+                next[e as usize] += 1;
+            }
+        }
+        Holders { start, sets }
+    }
+
+    /// The sets holding element `e`, ascending.
+    pub(crate) fn of(&self, e: usize) -> &[u32] {
+        &self.sets[self.start[e]..self.start[e + 1]]
+    }
 }
 
 /// Reverse delete: going from the last chosen set to the first, drop every set whose elements

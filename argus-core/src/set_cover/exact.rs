@@ -11,7 +11,7 @@
 //! limit gives the same cover every run; one cut short by the limit depends on the machine's
 //! speed (and says so: `optimal: false`).
 
-use super::lagrangian::undominated;
+use super::dominance::undominated;
 use super::{greedy, CandidateSet};
 #[cfg(feature = "highs")]
 use good_lp::highs as solver;

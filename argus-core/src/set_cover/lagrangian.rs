@@ -22,9 +22,10 @@
 //! is solved by one thread in a fixed order: the same sets give the same cover on any machine,
 //! whatever the thread count.
 
+use super::dominance::undominated;
 use super::local_search::row_weighting;
 use super::windows::solve_in_windows;
-use super::{greedy, CandidateSet};
+use super::{greedy, CandidateSet, Holders};
 use crate::order;
 use rayon::prelude::*;
 use std::cmp::Reverse;
@@ -205,115 +206,13 @@ fn parts(universe: usize, sets: &[CandidateSet<'_>]) -> Vec<Part> {
     parts
 }
 
-/// Of `among` (ascending, none empty), the sets not inside another one (of equal sets the
-/// cheapest, then the first), ascending.
-///
-/// Rank the sets by size (largest first), then cost, then index: a set can only lie inside
-/// one ranked before it, and it is dropped exactly when some set ranked before it holds all its
-/// elements (inclusion is transitive, so that set need not be kept itself). Each element lists
-/// its holders by rank; a set is compared only with the holders ranked before it of whichever
-/// of its elements has the fewest such, first by a 64-bit signature of their elements, then
-/// element by element. Each set's question is its own, so the sets are asked in parallel.
-pub(super) fn undominated(
-    sets: &[CandidateSet<'_>],
-    among: &[usize],
-    universe: usize,
-) -> Vec<usize> {
-    let mut order = among.to_vec();
-    order.sort_by(|&a, &b| {
-        sets[b]
-            .elements
-            .len()
-            .cmp(&sets[a].elements.len())
-            .then(sets[a].cost.total_cmp(&sets[b].cost))
-            .then(a.cmp(&b))
-    });
-    // The ranked sets' elements, ascending, in compressed rows.
-    let mut start = Vec::with_capacity(order.len() + 1);
-    start.push(0usize);
-    let mut elements: Vec<u32> = Vec::new();
-    for &s in &order {
-        let from = elements.len();
-        elements.extend_from_slice(sets[s].elements);
-        elements[from..].sort_unstable();
-        start.push(elements.len());
-    }
-    let of = |r: usize| &elements[start[r]..start[r + 1]];
-    let signature = |e: &[u32]| {
-        e.iter().fold(0u64, |sig, &x| {
-            sig | 1 << ((x as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 58)
-        })
-    };
-    let signatures: Vec<u64> = (0..order.len()).map(|r| signature(of(r))).collect();
-    // Per element, its holders' ranks, ascending.
-    let mut hstart = vec![0usize; universe + 1];
-    for &e in &elements {
-        hstart[e as usize + 1] += 1;
-    }
-    for e in 0..universe {
-        hstart[e + 1] += hstart[e];
-    }
-    let mut holders = vec![0u32; elements.len()];
-    // Beside each element of each set, how many holders of that element rank before the set.
-    let mut before = vec![0u32; elements.len()];
-    let mut next = hstart.clone();
-    for r in 0..order.len() {
-        for k in start[r]..start[r + 1] {
-            let e = elements[k] as usize;
-            holders[next[e]] = r as u32;
-            before[k] = (next[e] - hstart[e]) as u32;
-            next[e] += 1;
-        }
-    }
-    // The holders' signatures beside them, so that a scan reads two arrays in order.
-    let held_signatures: Vec<u64> = holders.iter().map(|&h| signatures[h as usize]).collect();
-    let dominated = |r: usize| -> bool {
-        let mine = of(r);
-        // The element with the fewest holders ranked before this set.
-        let Some((k, &fewest)) = before[start[r]..start[r + 1]]
-            .iter()
-            .enumerate()
-            .min_by_key(|&(_, &b)| b)
-        else {
-            return false;
-        };
-        let lo = hstart[mine[k] as usize];
-        let hi = lo + fewest as usize;
-        let sig = signatures[r];
-        holders[lo..hi]
-            .iter()
-            .zip(&held_signatures[lo..hi])
-            .any(|(&h, &theirs)| sig & !theirs == 0 && contains(of(h as usize), mine))
-    };
-    let mut kept: Vec<usize> = (0..order.len())
-        .into_par_iter()
-        .filter(|&r| !dominated(r))
-        .map(|r| order[r])
-        .collect();
-    kept.sort_unstable();
-    kept
-}
-
-/// Whether ascending `big` holds every element of ascending `small`.
-fn contains(big: &[u32], small: &[u32]) -> bool {
-    let mut rest = big;
-    small.iter().all(|e| match rest.binary_search(e) {
-        Ok(k) => {
-            rest = &rest[k + 1..];
-            true
-        }
-        Err(_) => false,
-    })
-}
-
 /// The sets of one part as compressed rows over local element indices.
 pub(super) struct System {
     /// Set `s` holds `elements[start[s]..start[s + 1]]`.
     start: Vec<usize>,
     elements: Vec<u32>,
-    /// Element `e` is held by `holders[hstart[e]..hstart[e + 1]]`.
-    hstart: Vec<usize>,
-    holders: Vec<u32>,
+    /// Element → the sets holding it.
+    holders: Holders,
     cost: Vec<f64>,
 }
 
@@ -329,26 +228,11 @@ impl System {
             flat[from..].sort_unstable();
             start.push(flat.len());
         }
-        let m = elements.len();
-        let mut hstart = vec![0usize; m + 1];
-        for &e in &flat {
-            hstart[e as usize + 1] += 1;
-        }
-        for e in 0..m {
-            hstart[e + 1] += hstart[e];
-        }
-        let mut holders = vec![0u32; flat.len()];
-        let mut next = hstart.clone();
-        for s in 0..sets.len() {
-            for &e in &flat[start[s]..start[s + 1]] {
-                holders[next[e as usize]] = s as u32;
-                next[e as usize] += 1;
-            }
-        }
+        let rows = (0..sets.len()).map(|s| &flat[start[s]..start[s + 1]]);
+        let holders = Holders::new(elements.len(), rows);
         System {
             start,
             elements: flat,
-            hstart,
             holders,
             cost: sets.iter().map(|s| s.cost).collect(),
         }
@@ -359,7 +243,7 @@ impl System {
     }
 
     pub(super) fn len(&self) -> usize {
-        self.hstart.len() - 1
+        self.holders.start.len() - 1
     }
 
     pub(super) fn of(&self, s: usize) -> &[u32] {
@@ -367,7 +251,7 @@ impl System {
     }
 
     pub(super) fn holding(&self, e: usize) -> &[u32] {
-        &self.holders[self.hstart[e]..self.hstart[e + 1]]
+        self.holders.of(e)
     }
 
     pub(super) fn cost(&self, s: usize) -> f64 {
@@ -788,31 +672,5 @@ mod tests {
         assert_eq!(cover.chosen.len(), 4);
         assert_eq!(cover.lower_bound, 4);
         assert!(cover.optimal);
-    }
-
-    /// The kept sets are exactly those no other set contains (of equal sets, the cheapest and
-    /// then the first), by comparing every pair.
-    #[test]
-    fn undominated_keeps_exactly_the_sets_no_other_contains() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
-        for _ in 0..300 {
-            let universe = rng.random_range(1..12);
-            let owned = random_sets(&mut rng, universe, 1..40, 1..5, &[0.0, 1.0]);
-            let sets = candidate_sets(&owned);
-            let among: Vec<usize> = (0..sets.len())
-                .filter(|&s| !owned[s].0.is_empty())
-                .collect();
-            let inside = |a: usize, b: usize| owned[a].0.iter().all(|e| owned[b].0.contains(e));
-            let beats = |b: usize, a: usize| {
-                let (x, y) = (&owned[b], &owned[a]);
-                x.0.len() > y.0.len() || (x.0.len() == y.0.len() && (x.1, b) < (y.1, a))
-            };
-            let expected: Vec<usize> = among
-                .iter()
-                .copied()
-                .filter(|&a| !among.iter().any(|&b| b != a && inside(a, b) && beats(b, a)))
-                .collect();
-            assert_eq!(undominated(&sets, &among, universe), expected, "{owned:?}");
-        }
     }
 }

@@ -15,8 +15,9 @@
 //! **Determinism.** The windows are solved in the order of their names, each by one thread
 //! with a fixed effort, and joined in that order.
 
+use super::dominance::undominated;
 use super::lagrangian::{
-    bound_of, improve, lagrangian, solve_part, subgradient_step, undominated, Solved, System,
+    bound_of, improve, lagrangian, solve_part, subgradient_step, Solved, System,
 };
 use super::{CandidateSet, Effort};
 use rayon::prelude::*;
