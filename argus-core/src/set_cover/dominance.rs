@@ -2,6 +2,7 @@
 //! sets, so the near-optimal search and the exact cover drop such sets first.
 
 use super::{CandidateSet, Holders};
+use crate::order;
 use rayon::prelude::*;
 
 /// Of `among` (ascending, none empty), the sets not inside another one (of equal sets the
@@ -10,24 +11,26 @@ use rayon::prelude::*;
 /// Rank the sets by size (largest first), then cost, then index: a set can only lie inside
 /// one ranked before it, and it is dropped exactly when some set ranked before it holds all its
 /// elements (inclusion is transitive, so that set need not be kept itself). Each element lists
-/// its holders by rank; a set is compared only with the holders ranked before it of whichever
-/// of its elements has the fewest such, first by a 64-bit signature of their elements, then
-/// element by element. Each set's question is its own, so the sets are asked in parallel.
+/// its holders by rank; a set is compared only with the holders ranked before it of its
+/// *pivot*, whichever of its elements has the fewest such, first by a 64-bit signature of their
+/// elements, then element by element. Each set's question is its own, so the sets are asked in
+/// parallel, grouped by pivot: the sets that scan one holder list are asked one after another,
+/// while that list and its sets are in cache.
 pub(super) fn undominated(
     sets: &[CandidateSet<'_>],
     among: &[usize],
     universe: usize,
 ) -> Vec<usize> {
-    let mut order = among.to_vec();
     // The index breaks every tie, so an unstable sort gives the one order.
-    order.sort_unstable_by(|&a, &b| {
-        sets[b]
-            .elements
-            .len()
-            .cmp(&sets[a].elements.len())
-            .then(sets[a].cost.total_cmp(&sets[b].cost))
-            .then(a.cmp(&b))
-    });
+    let mut keys: Vec<(u32, u64, u32)> = among
+        .iter()
+        .map(|&s| {
+            let set = &sets[s];
+            (!(set.elements.len() as u32), order::key(set.cost), s as u32)
+        })
+        .collect();
+    keys.sort_unstable();
+    let order: Vec<usize> = keys.into_iter().map(|(_, _, s)| s as usize).collect();
     // The ranked sets' elements, ascending, in compressed rows.
     let mut start = Vec::with_capacity(order.len() + 1);
     start.push(0usize);
@@ -47,15 +50,20 @@ pub(super) fn undominated(
     let signatures: Vec<u64> = (0..order.len()).map(|r| signature(of(r))).collect();
     // Per element, its holders' ranks, ascending.
     let holders = Holders::new(universe, (0..order.len()).map(of));
-    // Beside each element of each set, how many holders of that element rank before the set
-    // (the sets are visited in rank order, so that is how many were seen before it).
+    // Each set's pivot and how many of the pivot's holders rank before the set (the sets are
+    // visited in rank order, so that is how many were seen before it).
     let mut seen = vec![0u32; universe];
-    let before: Vec<u32> = elements
-        .iter()
-        .map(|&e| {
-            let b = seen[e as usize];
-            seen[e as usize] += 1;
-            b
+    let pivots: Vec<(u32, u32)> = (0..order.len())
+        .map(|r| {
+            let mut best = (u32::MAX, u32::MAX);
+            for &e in of(r) {
+                let b = seen[e as usize];
+                seen[e as usize] += 1;
+                if b < best.1 {
+                    best = (e, b);
+                }
+            }
+            best
         })
         .collect();
     // The holders' signatures beside them, so that a scan reads two arrays in order.
@@ -65,27 +73,23 @@ pub(super) fn undominated(
         .map(|&h| signatures[h as usize])
         .collect();
     let dominated = |r: usize| -> bool {
-        let mine = of(r);
-        // The element with the fewest holders ranked before this set.
-        let Some((k, &fewest)) = before[start[r]..start[r + 1]]
-            .iter()
-            .enumerate()
-            .min_by_key(|&(_, &b)| b)
-        else {
-            return false;
-        };
-        let lo = holders.start[mine[k] as usize];
+        let (pivot, fewest) = pivots[r];
+        let lo = holders.start[pivot as usize];
         let hi = lo + fewest as usize;
-        let sig = signatures[r];
+        let (sig, mine) = (signatures[r], of(r));
         holders.sets[lo..hi]
             .iter()
             .zip(&held_signatures[lo..hi])
             .any(|(&h, &theirs)| sig & !theirs == 0 && contains(of(h as usize), mine))
     };
-    let mut kept: Vec<usize> = (0..order.len())
-        .into_par_iter()
-        .filter(|&r| !dominated(r))
-        .map(|r| order[r])
+    // The ranks grouped by pivot: a counting sort.
+    let by_pivot = Holders::new(universe, pivots.iter().map(|p| std::slice::from_ref(&p.0)));
+    let mut kept: Vec<usize> = by_pivot
+        .sets
+        .par_iter()
+        .with_min_len(1024)
+        .filter(|&&r| !dominated(r as usize))
+        .map(|&r| order[r as usize])
         .collect();
     kept.sort_unstable();
     kept
