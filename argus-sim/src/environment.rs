@@ -15,7 +15,8 @@
 //! so a plan's positioning tolerance is put to the test. Every draw comes from one ChaCha8
 //! stream of [`Environment::seed`]: the same seed gives the same flight.
 
-use crate::mission::{CLEARANCE_M, PAD_SPACING_M};
+use crate::mission::PAD_SPACING_M;
+use crate::path::CLEARANCE_M;
 use crate::setpoint::KEEP_OUT_M;
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
@@ -128,7 +129,7 @@ impl Environment {
     ///
     /// ```
     /// use argus_sim::Environment;
-    /// assert_eq!(Environment::CALM.clearance_m(), argus_sim::mission::CLEARANCE_M);
+    /// assert_eq!(Environment::CALM.clearance_m(), argus_sim::path::CLEARANCE_M);
     /// assert_eq!(Environment::gnss(0.5).clearance_m(), 3.0);
     /// ```
     pub fn clearance_m(&self) -> f64 {

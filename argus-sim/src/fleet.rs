@@ -1,10 +1,15 @@
 //! The fleet's decisions during a run: re-routing the viewpoints of a drone that fails, and
 //! handing configurations over to the drones at each replan of a watch.
 
+use crate::checker::Checker;
 use crate::controller::Setpoint;
-use crate::mission::{cameras_in, Leg, MissionError, Task};
-use crate::simulate::{Checker, Event, Phase, Replan, SimOptions, SimReport};
-use crate::surveil::{choose, offers, tasks_to, travel, Offer, KEEP_M};
+use crate::drone::Phase;
+use crate::error::MissionError;
+use crate::mission::{cameras_in, Leg, Task};
+use crate::options::SimOptions;
+use crate::report::{Event, EventKind, Replan, SimReport};
+use crate::surveil::{choose, offers, tasks_to, travel, KEEP_M};
+use crate::watch::Offer;
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
 use glam::DVec3;
@@ -56,7 +61,7 @@ impl Fleet<'_> {
         report.events.push(Event {
             t,
             drone: Some(k),
-            kind: "failure",
+            kind: EventKind::Failure,
             text: format!("d{} fails; viewpoints left: {}", k + 1, names(&unvisited)),
         });
         let survivors: Vec<usize> = (0..n).filter(|&j| self.phase[j] != Phase::Failed).collect();
@@ -125,7 +130,7 @@ impl Fleet<'_> {
             report.events.push(Event {
                 t,
                 drone: Some(j),
-                kind: "reroute",
+                kind: EventKind::Reroute,
                 text: format!("d{} takes over {} from d{}", j + 1, names(&extra[s]), k + 1),
             });
         }
@@ -238,7 +243,7 @@ impl Fleet<'_> {
         report.events.push(Event {
             t,
             drone: None,
-            kind: "replan",
+            kind: EventKind::Replan,
             text: format!(
                 "{} configurations for {} targets; {} drones keep theirs, {} are sent to new ones; together they cover {}; {:.1} m of travel",
                 sets.configurations.len(),
@@ -274,7 +279,7 @@ impl Fleet<'_> {
                 report.events.push(Event {
                     t,
                     drone: Some(to),
-                    kind: "handover",
+                    kind: EventKind::Handover,
                     text: format!("{}: d{} → d{}", ids.join(", "), from + 1, to + 1),
                 });
             }

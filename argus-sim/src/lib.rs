@@ -5,14 +5,15 @@
 //!   lag, and a momentum-theory power model calibrated to the paper's 61.125 W hover;
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
-//! - [`mission`]: each drone's tasks: climb-over paths, captures, landing;
+//! - [`mission`]: each drone's tasks: transits, captures, landing;
+//! - [`path`]: the climb-over paths through the scene and their lengths;
 //! - [`route()`]: a fixed fleet's routes over a plan's cameras (`argus-mtsp`, legs priced as
 //!   the drones fly them);
 //! - [`setpoint`]: braking into corners and goals, separation between flying drones;
-//! - [`simulate()`]: the physics loop at 240 Hz, collisions, captures, energy, what the
-//!   fleet covers over time;
+//! - [`simulate()`]: the physics loop at 240 Hz in a rapier3d world, collisions, captures,
+//!   energy, what the fleet covers over time ([`SimReport`], its [`Event`]s by [`EventKind`]);
 //! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning, Hungarian
-//!   handover, local tracking.
+//!   handover, and local tracking ([`watch`]).
 //!
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
 //!
@@ -41,23 +42,31 @@
 //! assert_eq!(report.captures.len(), 1); // the shot, checked from the pose the drone had
 //! ```
 
+mod checker;
 pub mod controller;
+mod drone;
 pub mod environment;
+mod error;
 mod fleet;
 pub mod mission;
+mod options;
+pub mod path;
+mod report;
 pub mod route;
 pub mod setpoint;
 pub mod simulate;
 pub mod surveil;
 pub mod vehicle;
+pub mod watch;
+mod world;
 
 pub use controller::Gains;
 pub use environment::Environment;
+pub use error::MissionError;
+pub use options::SimOptions;
+pub use report::{Capture, CoverageSample, Event, EventKind, Progress, Replan, Sample, SimReport};
 pub use route::{route, RouteError, Routing};
-pub use simulate::{
-    simulate, simulate_with_progress, surveil, Capture, CoverageSample, Event, Progress, Replan,
-    Sample, SimOptions, SimReport,
-};
+pub use simulate::{simulate, simulate_with_progress, surveil};
 pub use surveil::Surveillance;
 pub use vehicle::Vehicle;
 

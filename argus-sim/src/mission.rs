@@ -2,18 +2,13 @@
 //! climbs over every obstacle on the way, turn to the planned heading, hold for the dwell time
 //! and capture, then fly back and land.
 
+pub use crate::error::MissionError;
+use crate::path::{inside, path_within};
+use crate::watch::Watch;
 use argus_core::file::{Plan, Route};
-use argus_core::geometry::{point_segment_distance, segments_intersect, Segment};
+use argus_core::geometry::point_segment_distance;
 use argus_core::Scenario;
-use glam::{DVec2, DVec3};
-
-/// Horizontal clearance kept from obstacles and targets, and vertical clearance above them, m.
-pub const CLEARANCE_M: f64 = 1.0;
-
-/// Vertical spacing of the drones' cruise layers, m: of `n` drones, drone k cruises only at
-/// altitudes `(k + j·n) · LAYER_M`, the lowest such one that clears its leg, so that the
-/// transits of two drones never share an altitude.
-pub const LAYER_M: f64 = 1.0;
+use glam::DVec3;
 
 /// Least spacing of the take-off pads, m: with a perfect estimate drone k starts
 /// `k · PAD_SPACING_M` east of the depot ([`Pads`]).
@@ -38,58 +33,9 @@ pub enum Task {
     },
     /// Hold a configuration and keep its targets in view as they move, until re-tasked
     /// ([`crate::surveil`](mod@crate::surveil)).
-    Track(Box<crate::surveil::Watch>),
+    Track(Box<Watch>),
     /// Descend to the pad and switch the motors off.
     Land,
-}
-
-/// Why a mission cannot be flown.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum MissionError {
-    /// A leg crosses an obstacle without a height, which cannot be climbed over.
-    #[error("no path from {from:?} to {to:?}: obstacle {obstacle} has no height to climb over")]
-    Unbounded {
-        /// Start of the leg.
-        from: [f64; 3],
-        /// End of the leg.
-        to: [f64; 3],
-        /// The obstacle's id.
-        obstacle: String,
-    },
-    /// The plan has no routes.
-    #[error("the plan has no routes: plan with a fleet (--drones K) first")]
-    NoRoutes,
-    /// A take-off pad lies too close to an obstacle or a target for the drones' clearance.
-    #[error(
-        "fleet.depot: d{drone}'s pad at ({:.1}, {:.1}) is {distance:.2} m from {what}; the drones \
-         keep {clearance:.2} m from everything (1 m and four standard deviations of the GNSS \
-         error): move the depot (pads are \
-         {spacing:.2} m apart, eastwards)",
-        pad[0],
-        pad[1]
-    )]
-    Pad {
-        /// The drone, from 1.
-        drone: usize,
-        /// Where its pad is.
-        pad: [f64; 2],
-        /// What is too close: `obstacle ID` or `target ID`.
-        what: String,
-        /// How far it is, m.
-        distance: f64,
-        /// The clearance the drones keep, m.
-        clearance: f64,
-        /// The pads' spacing, m.
-        spacing: f64,
-    },
-    /// A replan failed.
-    #[error("replanning at {t:.1} s: {message}")]
-    Replan {
-        /// Simulated time, s.
-        t: f64,
-        /// The planner's error.
-        message: String,
-    },
 }
 
 /// Where the drones take off and land: drone k's pad is `k · spacing_m` east of the depot.
@@ -205,7 +151,7 @@ pub fn missions(
         .collect()
 }
 
-/// Each drone's cruise layers for a fleet's `routes`, as `(rank, of)` for [`path`]: the drones
+/// Each drone's cruise layers for a fleet's `routes`, as `(rank, of)` for [`path`](crate::path::path): the drones
 /// that fly are ranked in order and share the layers among themselves only, so that drones
 /// left on their pads do not spread the flying ones' layers apart. A drone that did not fly
 /// at first and takes over later shares its rank's layers with a flying one (the separation
@@ -255,7 +201,7 @@ pub struct Leg<'a> {
     pub altitude: f64,
     /// Hold time before each shot.
     pub dwell_s: f64,
-    /// Clearance of the transits from everything, m ([`CLEARANCE_M`] unless the navigation
+    /// Clearance of the transits from everything, m ([`CLEARANCE_M`](crate::path::CLEARANCE_M) unless the navigation
     /// error needs more).
     pub clearance_m: f64,
 }
@@ -329,147 +275,4 @@ pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
             _ => None,
         })
         .collect()
-}
-
-/// The lowest altitude at which a drone can fly straight from `a` to `b` (horizontally): the
-/// top of everything within [`CLEARANCE_M`] of the way (or across it, or enclosing an end or
-/// its middle) plus [`CLEARANCE_M`]; 0 over open ground. An obstacle without a height near the
-/// way cannot be flown over: its id is the error.
-///
-/// ```
-/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
-/// use glam::DVec2;
-/// // Across building1 (24.212 m tall), and outside the plaza over open ground.
-/// let over = argus_sim::mission::ceiling(&s, DVec2::new(50.0, 27.0), DVec2::new(65.0, 27.0));
-/// assert!((over.unwrap() - 25.212).abs() < 1e-9);
-/// let open = argus_sim::mission::ceiling(&s, DVec2::new(-20.0, -5.0), DVec2::new(-5.0, -5.0));
-/// assert_eq!(open, Ok(0.0));
-/// ```
-pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, Unclimbable> {
-    ceiling_within(scenario, a, b, CLEARANCE_M)
-}
-
-/// A way that passes an obstacle without a height: nothing tells how high to climb.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("obstacle {obstacle} has no height to climb over")]
-pub struct Unclimbable {
-    /// The obstacle's id.
-    pub obstacle: String,
-}
-
-/// [`ceiling`] keeping `clearance` metres (instead of [`CLEARANCE_M`]) from everything, for
-/// drones whose navigation error needs more room.
-pub fn ceiling_within(
-    scenario: &Scenario,
-    a: DVec2,
-    b: DVec2,
-    clearance: f64,
-) -> Result<f64, Unclimbable> {
-    let way = Segment::new(a, b);
-    let near = |s: &Segment| {
-        segments_intersect(&way, s)
-            || [
-                point_segment_distance(s.a, &way),
-                point_segment_distance(s.b, &way),
-                point_segment_distance(way.a, s),
-                point_segment_distance(way.b, s),
-            ]
-            .iter()
-            .any(|&d| d < clearance)
-    };
-    let mut top: f64 = 0.0;
-    for o in &scenario.obstacles {
-        let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
-        if encloses || o.edges().any(|e| near(&e)) {
-            match o.height {
-                Some(h) => top = top.max(h + clearance),
-                None => {
-                    return Err(Unclimbable {
-                        obstacle: o.id.clone(),
-                    })
-                }
-            }
-        }
-    }
-    for t in &scenario.targets {
-        if near(&t.segment()) {
-            top = top.max(t.top() + clearance);
-        }
-    }
-    Ok(top)
-}
-
-/// A path from `a` to `b` for drone `layer.0` of `layer.1`: up to the lowest of its cruise
-/// layers ([`LAYER_M`]) above both ends and the [`ceiling`] of the leg, across, and down.
-pub fn path(
-    scenario: &Scenario,
-    a: DVec3,
-    b: DVec3,
-    layer: (usize, usize),
-) -> Result<Vec<DVec3>, MissionError> {
-    path_within(scenario, a, b, layer, CLEARANCE_M)
-}
-
-/// [`path`] over the [`ceiling_within`] `clearance` metres.
-pub fn path_within(
-    scenario: &Scenario,
-    a: DVec3,
-    b: DVec3,
-    layer: (usize, usize),
-    clearance: f64,
-) -> Result<Vec<DVec3>, MissionError> {
-    let top = ceiling_within(scenario, a.truncate(), b.truncate(), clearance)
-        .map_err(|e| MissionError::Unbounded {
-            from: a.to_array(),
-            to: b.to_array(),
-            obstacle: e.obstacle,
-        })?
-        .max(a.z.max(b.z));
-    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
-    let j = ((top / LAYER_M - k) / n).ceil().max(0.0);
-    Ok(up_across_down(a, b, (k + j * n) * LAYER_M))
-}
-
-/// How far a drone flies from `a` to `b`: the length of the climb-over [`path`] of a fleet of
-/// one (up to the lowest whole metre above the leg's [`ceiling`], across, down); the straight
-/// distance where the leg passes an obstacle without a height, which no path crosses. The
-/// same both ways: a routing cost ([`argus_mtsp::Cost`]) that prices the legs as flown.
-///
-/// ```
-/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
-/// use glam::DVec3;
-/// // Over building1 (24.212 m): up to 26 m, 15 m across, down again.
-/// let (a, b) = (DVec3::new(50.0, 27.0, 4.0), DVec3::new(65.0, 27.0, 4.0));
-/// assert!((argus_sim::mission::flight_length(&s, a, b) - (22.0 + 15.0 + 22.0)).abs() < 1e-9);
-/// ```
-pub fn flight_length(scenario: &Scenario, a: DVec3, b: DVec3) -> f64 {
-    path(scenario, a, b, (0, 1)).map_or(a.distance(b), |points| polyline_length(a, &points))
-}
-
-/// The length of the polyline from `from` through `points`, m.
-pub fn polyline_length(from: DVec3, points: &[DVec3]) -> f64 {
-    let mut at = from;
-    points
-        .iter()
-        .map(|&p| {
-            let d = at.distance(p);
-            at = p;
-            d
-        })
-        .sum()
-}
-
-/// Up from `a` to altitude `z`, across to above `b`, down to `b` (points after `a`, repeats
-/// left out).
-pub fn up_across_down(a: DVec3, b: DVec3, z: f64) -> Vec<DVec3> {
-    let mut pts = vec![a.truncate().extend(z), b.truncate().extend(z), b];
-    pts.dedup_by(|x, y| x.distance(*y) < 1e-9);
-    if pts[0].distance(a) < 1e-9 {
-        pts.remove(0);
-    }
-    pts
-}
-
-fn inside(poly: &[DVec2], p: DVec2) -> bool {
-    argus_core::geometry::winding_number(poly, p) != 0
 }

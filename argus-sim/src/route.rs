@@ -1,6 +1,6 @@
 //! Routing a fixed fleet over a plan's cameras (paper §8.2): the cameras become the stops of a
 //! multiple travelling salesmen problem solved by `argus-mtsp`, each leg priced as the simulated
-//! drones fly it, climbing over what is in the way ([`crate::mission::flight_length`]).
+//! drones fly it, climbing over what is in the way ([`crate::path::flight_length`]).
 //!
 //! ```
 //! use argus_core::model::Fleet;
@@ -146,7 +146,7 @@ pub fn route(
         bounds: Default::default(),
         energy: Default::default(),
         cost: Box::new(Matrix::from_fn(points.len(), |a, b| {
-            crate::mission::flight_length(scenario, points[a], points[b])
+            crate::path::flight_length(scenario, points[a], points[b])
         })),
     };
     let solution = solve(&problem, &routing_options(seed))?;

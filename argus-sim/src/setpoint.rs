@@ -69,7 +69,7 @@ pub(crate) fn separate(
                     there.truncate()
                         + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * separation
                 })
-                .find(|&p| crate::surveil::clear(now, here.truncate(), p, here.z));
+                .find(|&p| crate::path::clear(now, here.truncate(), p, here.z));
             setpoints[k].position = match aside {
                 Some(p) => p.extend(here.z),
                 None => here + DVec3::Z * separation,

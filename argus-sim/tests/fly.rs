@@ -2,7 +2,7 @@
 //! poses, no collision, small position error, energy near the hover figure.
 
 use argus_core::file::{read_scenario, Plan, Route};
-use argus_sim::{simulate, SimOptions};
+use argus_sim::{simulate, EventKind, SimOptions};
 use std::path::Path;
 
 fn dataset(name: &str) -> std::path::PathBuf {
@@ -96,7 +96,7 @@ fn two_drones_at_one_spot_collide() {
         "{:?}",
         r.collisions
     );
-    assert!(r.events.iter().any(|e| e.kind == "collision"));
+    assert!(r.events.iter().any(|e| e.kind == EventKind::Collision));
     // With separation on, the second steps aside until the first has gone, then shoots.
     let r = simulate(
         &small,
@@ -153,8 +153,8 @@ fn survivors_take_over_a_failed_drones_viewpoints() {
     assert!(r
         .events
         .iter()
-        .any(|e| e.kind == "failure" && e.drone == Some(0)));
-    assert!(r.events.iter().any(|e| e.kind == "reroute"));
+        .any(|e| e.kind == EventKind::Failure && e.drone == Some(0)));
+    assert!(r.events.iter().any(|e| e.kind == EventKind::Reroute));
     let mut visited: Vec<usize> = r.captures.iter().map(|c| c.camera).collect();
     visited.sort_unstable();
     visited.dedup();

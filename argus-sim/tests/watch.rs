@@ -4,7 +4,7 @@ use argus_core::file::read_scenario;
 use argus_core::model::{Key, Track};
 use argus_core::Scenario;
 use argus_sim::surveil::{default_planner, Surveillance};
-use argus_sim::{surveil, SimOptions, SimReport};
+use argus_sim::{surveil, EventKind, SimOptions, SimReport};
 use std::path::Path;
 
 fn dataset(name: &str) -> std::path::PathBuf {
@@ -97,7 +97,7 @@ fn standing_targets_are_all_covered_once_the_drones_arrive() {
             }
         }
     }
-    assert!(r.events.iter().all(|e| e.kind != "handover"));
+    assert!(r.events.iter().all(|e| e.kind != EventKind::Handover));
 }
 
 #[test]
@@ -107,7 +107,7 @@ fn walking_targets_are_followed_handed_over_and_the_run_is_deterministic() {
     let r = watch(&s, 3, 5.0, 60.0, &o);
     assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
     assert_eq!(r.replans.len(), 12);
-    assert!(r.events.iter().any(|e| e.kind == "replan"));
+    assert!(r.events.iter().any(|e| e.kind == EventKind::Replan));
     // Coverage is sampled twice a second over the whole run, and the drones cover some of
     // the walkers for a good part of the watch.
     assert!(r.coverage.len() as f64 >= r.duration_s * 2.0);
@@ -133,7 +133,11 @@ fn a_failed_drones_targets_are_handed_over_at_once() {
     };
     let r = watch(&s, 3, 10.0, 50.0, &o);
     assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
-    let failure = r.events.iter().find(|e| e.kind == "failure").unwrap();
+    let failure = r
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::Failure)
+        .unwrap();
     assert_eq!((failure.t, failure.drone), (30.0, Some(0)));
     // A replan at the failure, then on the usual beat (0, 10, 20, 30 (failure), 40).
     let times: Vec<f64> = r.replans.iter().map(|x| x.t).collect();
@@ -146,7 +150,7 @@ fn a_failed_drones_targets_are_handed_over_at_once() {
     let landed: Vec<Option<usize>> = r
         .events
         .iter()
-        .filter(|e| e.kind == "land")
+        .filter(|e| e.kind == EventKind::Land)
         .map(|e| e.drone)
         .collect();
     assert!(!landed.contains(&Some(0)));

@@ -12,7 +12,7 @@ use argus_core::set_cover::SOLVER;
 use argus_core::{
     plan_with, verify as verify_plan, Method, Plan, PlanOptions, Scenario, Verification,
 };
-use argus_sim::Environment;
+use argus_sim::{Environment, EventKind};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -829,7 +829,11 @@ fn watch_summary(r: &argus_sim::SimReport, until_s: f64, wall_s: f64) -> String 
         settled.map_or("—".into(), |s| format!("{s:.1} s")),
         lowest.map_or(String::new(), |l| format!(", {l} at the lowest"))
     ));
-    let handovers = r.events.iter().filter(|e| e.kind == "handover").count();
+    let handovers = r
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::Handover)
+        .count();
     text.push_str(&format!(
         "replans: {}; handovers: {handovers}\n",
         r.replans.len()
@@ -884,15 +888,16 @@ fn run_summary(r: &argus_sim::SimReport, wall_s: f64) -> String {
         r.collisions.len(),
         r.energy_j.iter().sum::<f64>()
     ));
-    for e in r
-        .events
-        .iter()
-        .filter(|e| matches!(e.kind, "failure" | "reroute" | "collision"))
-    {
-        let kind = if e.kind == "collision" {
+    for e in r.events.iter().filter(|e| {
+        matches!(
+            e.kind,
+            EventKind::Failure | EventKind::Reroute | EventKind::Collision
+        )
+    }) {
+        let kind = if e.kind == EventKind::Collision {
             "COLLISION"
         } else {
-            e.kind
+            e.kind.name()
         };
         text.push_str(&format!("  {:.1} s {kind}: {}\n", e.t, e.text));
     }

@@ -218,7 +218,7 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
         tf.log_with_time(transform, *time);
     }
     for e in &r.events {
-        let level = if e.kind == "collision" {
+        let level = if e.kind == argus_sim::EventKind::Collision {
             log::Level::Error
         } else {
             log::Level::Info

@@ -66,7 +66,7 @@ impl Recording {
         .map_err(log_err)?;
         for replan in &r.replans {
             rec.set_duration_secs(SIM_TIME, replan.t);
-            let sent: Vec<(usize, &argus_sim::surveil::Offer)> = replan
+            let sent: Vec<(usize, &argus_sim::watch::Offer)> = replan
                 .assigned
                 .iter()
                 .enumerate()
@@ -102,7 +102,7 @@ impl Recording {
         let rec = self.stream();
         for e in &r.events {
             rec.set_duration_secs(SIM_TIME, e.t);
-            let level = if e.kind == "collision" {
+            let level = if e.kind == argus_sim::EventKind::Collision {
                 rerun::TextLogLevel::ERROR
             } else {
                 rerun::TextLogLevel::INFO

@@ -1,0 +1,289 @@
+//! One drone's mission, step by step: what it does now ([`Phase`]), where its setpoint goes,
+//! when it has arrived, and the shot it takes.
+
+use crate::checker::Checker;
+use crate::controller::{Setpoint, State};
+use crate::mission::Task;
+use crate::options::SimOptions;
+use crate::report::{Capture, Event, EventKind, SimReport};
+use crate::setpoint::{approach, LANDING_MPS};
+use argus_core::file::Plan;
+use argus_core::geometry::normalize_signed;
+use argus_core::Scenario;
+use glam::DVec3;
+
+/// What a drone is doing now.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Phase {
+    /// On the pad, before take-off.
+    Ready,
+    /// Working on task `i`; `since` is when it started, `leg` the path point aimed at.
+    Task { i: usize, since: f64, leg: usize },
+    /// Landed, motors off.
+    Done,
+    /// Removed from the run.
+    Failed,
+}
+
+/// Where a drone really is, beside the [`State`] it flies on.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Truth {
+    pub position: DVec3,
+    pub velocity: DVec3,
+    /// The yaw estimate's error: the camera pans by `setpoint yaw − heading_error`.
+    pub heading_error: f64,
+}
+
+/// How far a drone flying in wind may lag its setpoint along a path before the setpoint waits
+/// for it, m.
+const MAX_LAG_M: f64 = 1.0;
+
+/// How far off its path a setpoint may be before a flight task puts it back on, m.
+const ON_PATH_M: f64 = 1e-3;
+
+/// The point of the segment `a`–`b` nearest to `p`.
+fn closest_on_segment(a: DVec3, b: DVec3, p: DVec3) -> DVec3 {
+    let ab = b - a;
+    let t = if ab.length_squared() > 0.0 {
+        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    a + ab * t
+}
+
+/// One physics step of one drone, and what every drone's step reads.
+#[derive(Clone, Copy)]
+pub(crate) struct Moment<'a> {
+    /// Simulated time, s.
+    pub t: f64,
+    /// The physics step, s.
+    pub dt: f64,
+    /// The drone.
+    pub k: usize,
+    /// What it knows of itself (the estimate).
+    pub state: &'a State,
+    /// Where it really is.
+    pub actual: &'a Truth,
+    /// Its estimated yaw, radians.
+    pub yaw_now: f64,
+    /// The run's options.
+    pub o: &'a SimOptions,
+    /// The plan flown (empty when watching).
+    pub plan: &'a Plan,
+    /// The scene now: targets where they are at `t`.
+    pub now: &'a Scenario,
+}
+
+/// Move drone `m.k`'s mission on by one step: pick the setpoint, detect arrival, capture.
+pub(crate) fn advance(
+    tasks: &[Task],
+    phase: &mut Phase,
+    sp: &mut Setpoint,
+    tilt: &mut f64,
+    m: &Moment<'_>,
+    report: &mut SimReport,
+) {
+    let Moment {
+        t,
+        dt,
+        k,
+        state,
+        actual,
+        yaw_now,
+        o,
+        plan,
+        now,
+    } = *m;
+    let event = |report: &mut SimReport, kind: EventKind, text: String| {
+        report.events.push(Event {
+            t,
+            drone: Some(k),
+            kind,
+            text,
+        })
+    };
+    loop {
+        match *phase {
+            Phase::Done | Phase::Failed => return,
+            Phase::Ready => {
+                if tasks.iter().all(|x| *x == Task::Land) {
+                    *phase = Phase::Done;
+                    return;
+                }
+                event(report, EventKind::Takeoff, format!("d{} takes off", k + 1));
+                *phase = Phase::Task {
+                    i: 0,
+                    since: t,
+                    leg: 0,
+                };
+            }
+            Phase::Task { i, since, leg } => {
+                let Some(task) = tasks.get(i) else {
+                    *phase = Phase::Done;
+                    return;
+                };
+                let next = Phase::Task {
+                    i: i + 1,
+                    since: t,
+                    leg: 0,
+                };
+                match task {
+                    Task::Fly(points) => {
+                        let goal = points[leg];
+                        // Back onto the path between its points, which is what was checked
+                        // clear: keeping flying drones apart may have set the setpoint aside
+                        // for a step, and the way on from there is not.
+                        if leg > 0 {
+                            let on_path = closest_on_segment(points[leg - 1], goal, sp.position);
+                            if on_path.distance(sp.position) > ON_PATH_M {
+                                sp.position = on_path;
+                            }
+                        }
+                        // In wind, the setpoint waits for a drone that lags it (a headwind
+                        // beyond what the tilt can hold), so that it never cuts a corner of
+                        // its path. It waits without feed-forward, which would otherwise hold
+                        // the drone where it is, short of the setpoint.
+                        if o.environment.windy() && state.position.distance(sp.position) > MAX_LAG_M
+                        {
+                            sp.velocity = DVec3::ZERO;
+                            return;
+                        }
+                        if !approach(sp, goal, o.speed_mps, dt) {
+                            return;
+                        }
+                        if leg + 1 < points.len() {
+                            *phase = Phase::Task {
+                                i,
+                                since,
+                                leg: leg + 1,
+                            };
+                            return;
+                        }
+                        let settled =
+                            state.position.distance(goal) < 0.05 && state.velocity.length() < 0.1;
+                        if !settled {
+                            return;
+                        }
+                        *phase = next;
+                    }
+                    Task::Capture {
+                        camera,
+                        yaw,
+                        tilt: want,
+                        dwell_s,
+                    } => {
+                        // Turn the setpoint at the yaw rate, the gimbal at once.
+                        let turn = normalize_signed(yaw - sp.yaw);
+                        sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
+                        *tilt = *want;
+                        let aligned = normalize_signed(yaw_now - yaw).abs() < 1f64.to_radians()
+                            && state.position.distance(sp.position) < 0.05
+                            && state.velocity.length() < 0.1;
+                        if leg == 0 {
+                            if !aligned {
+                                return;
+                            }
+                            event(
+                                report,
+                                EventKind::Arrive,
+                                format!("d{} at {}", k + 1, plan.cameras[*camera].id),
+                            );
+                            *phase = Phase::Task {
+                                i,
+                                since: t,
+                                leg: 1,
+                            };
+                            return;
+                        }
+                        if t - since < *dwell_s {
+                            return;
+                        }
+                        let cam = &plan.cameras[*camera];
+                        let planned_position = cam.position.with_altitude(o.altitude);
+                        let scenario = now;
+                        let checker = Checker::new(now);
+                        let planned: Vec<usize> = cam
+                            .covers
+                            .iter()
+                            .filter_map(|id| scenario.target_index(id))
+                            .collect();
+                        // The stabilised gimbal holds the planned pan and tilt; the body's yaw only
+                        // has to bring it within the gimbal's pan range.
+                        let covered =
+                            checker.covered(actual.position, *yaw - actual.heading_error, *tilt);
+                        let kept = planned.iter().filter(|x| covered.contains(x)).count();
+                        event(
+                            report,
+                            EventKind::Capture,
+                            format!(
+                                "d{} captures at {}: {kept} of its {} targets, {} in all",
+                                k + 1,
+                                cam.id,
+                                planned.len(),
+                                covered.len()
+                            ),
+                        );
+                        report.captures.push(Capture {
+                            drone: k,
+                            camera: *camera,
+                            t,
+                            position_error_m: actual.position.distance(planned_position),
+                            covered,
+                            planned,
+                        });
+                        *phase = next;
+                    }
+                    Task::Track(w) => {
+                        // Slide the setpoint towards where the watch wants it at cruise
+                        // speed; turn at the yaw rate; the gimbal at once.
+                        let (want, yaw) = w.follow(now);
+                        approach(sp, want, o.speed_mps, dt);
+                        let turn = normalize_signed(yaw - sp.yaw);
+                        sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
+                        *tilt = w.tilt;
+                        if leg == 0
+                            && normalize_signed(yaw_now - yaw).abs() < 2f64.to_radians()
+                            && state.position.distance(want) < 0.25
+                        {
+                            event(
+                                report,
+                                EventKind::Arrive,
+                                format!("d{} at its configuration", k + 1),
+                            );
+                            *phase = Phase::Task { i, since, leg: 1 };
+                        }
+                        return;
+                    }
+                    Task::Land => {
+                        let ground = o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
+                        if leg == 0 {
+                            sp.position = state.position.truncate().extend(sp.position.z);
+                            *phase = Phase::Task { i, since, leg: 1 };
+                            return;
+                        }
+                        // Touch-down is sensed (the ground stops the descent), not estimated:
+                        // the motors stop however far the estimate has drifted, and however the
+                        // wind slides the drone along the ground.
+                        if actual.position.z < ground.z + 0.05 && actual.velocity.z.abs() < 0.1 {
+                            event(report, EventKind::Land, format!("d{} lands", k + 1));
+                            *phase = Phase::Done;
+                            return;
+                        }
+                        if leg == 1 {
+                            if approach(sp, ground, LANDING_MPS, dt) {
+                                *phase = Phase::Task { i, since, leg: 2 };
+                            }
+                            return;
+                        }
+                        // At the estimated ground and not down yet, the estimate reads high:
+                        // descend on until the ground is felt, as a land detector does.
+                        sp.velocity = DVec3::NEG_Z * LANDING_MPS;
+                        sp.position += sp.velocity * dt;
+                        return;
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! Ways through the scene: the lowest altitude that clears a leg ([`ceiling`]), the climb-over
+//! paths the drones fly in their cruise layers ([`path`]), and what they cost ([`flight_length`]).
+
+use crate::error::MissionError;
+use argus_core::geometry::{point_segment_distance, segments_intersect, Segment};
+use argus_core::Scenario;
+use glam::{DVec2, DVec3};
+
+/// Horizontal clearance kept from obstacles and targets, and vertical clearance above them, m.
+pub const CLEARANCE_M: f64 = 1.0;
+
+/// Vertical spacing of the drones' cruise layers, m: of `n` drones, drone k cruises only at
+/// altitudes `(k + j·n) · LAYER_M`, the lowest such one that clears its leg, so that the
+/// transits of two drones never share an altitude.
+pub const LAYER_M: f64 = 1.0;
+
+/// The lowest altitude at which a drone can fly straight from `a` to `b` (horizontally): the
+/// top of everything within [`CLEARANCE_M`] of the way (or across it, or enclosing an end or
+/// its middle) plus [`CLEARANCE_M`]; 0 over open ground. An obstacle without a height near the
+/// way cannot be flown over: its id is the error.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec2;
+/// // Across building1 (24.212 m tall), and outside the plaza over open ground.
+/// let over = argus_sim::path::ceiling(&s, DVec2::new(50.0, 27.0), DVec2::new(65.0, 27.0));
+/// assert!((over.unwrap() - 25.212).abs() < 1e-9);
+/// let open = argus_sim::path::ceiling(&s, DVec2::new(-20.0, -5.0), DVec2::new(-5.0, -5.0));
+/// assert_eq!(open, Ok(0.0));
+/// ```
+pub fn ceiling(scenario: &Scenario, a: DVec2, b: DVec2) -> Result<f64, Unclimbable> {
+    ceiling_within(scenario, a, b, CLEARANCE_M)
+}
+
+/// A way that passes an obstacle without a height: nothing tells how high to climb.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("obstacle {obstacle} has no height to climb over")]
+pub struct Unclimbable {
+    /// The obstacle's id.
+    pub obstacle: String,
+}
+
+/// [`ceiling`] keeping `clearance` metres (instead of [`CLEARANCE_M`]) from everything, for
+/// drones whose navigation error needs more room.
+pub fn ceiling_within(
+    scenario: &Scenario,
+    a: DVec2,
+    b: DVec2,
+    clearance: f64,
+) -> Result<f64, Unclimbable> {
+    let way = Segment::new(a, b);
+    let near = |s: &Segment| {
+        segments_intersect(&way, s)
+            || [
+                point_segment_distance(s.a, &way),
+                point_segment_distance(s.b, &way),
+                point_segment_distance(way.a, s),
+                point_segment_distance(way.b, s),
+            ]
+            .iter()
+            .any(|&d| d < clearance)
+    };
+    let mut top: f64 = 0.0;
+    for o in &scenario.obstacles {
+        let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
+        if encloses || o.edges().any(|e| near(&e)) {
+            match o.height {
+                Some(h) => top = top.max(h + clearance),
+                None => {
+                    return Err(Unclimbable {
+                        obstacle: o.id.clone(),
+                    })
+                }
+            }
+        }
+    }
+    for t in &scenario.targets {
+        if near(&t.segment()) {
+            top = top.max(t.top() + clearance);
+        }
+    }
+    Ok(top)
+}
+
+/// A path from `a` to `b` for drone `layer.0` of `layer.1`: up to the lowest of its cruise
+/// layers ([`LAYER_M`]) above both ends and the [`ceiling`] of the leg, across, and down.
+pub fn path(
+    scenario: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+) -> Result<Vec<DVec3>, MissionError> {
+    path_within(scenario, a, b, layer, CLEARANCE_M)
+}
+
+/// [`path`] over the [`ceiling_within`] `clearance` metres.
+pub fn path_within(
+    scenario: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+    clearance: f64,
+) -> Result<Vec<DVec3>, MissionError> {
+    let top = ceiling_within(scenario, a.truncate(), b.truncate(), clearance)
+        .map_err(|e| MissionError::Unbounded {
+            from: a.to_array(),
+            to: b.to_array(),
+            obstacle: e.obstacle,
+        })?
+        .max(a.z.max(b.z));
+    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
+    let j = ((top / LAYER_M - k) / n).ceil().max(0.0);
+    Ok(up_across_down(a, b, (k + j * n) * LAYER_M))
+}
+
+/// How far a drone flies from `a` to `b`: the length of the climb-over [`path`] of a fleet of
+/// one (up to the lowest whole metre above the leg's [`ceiling`], across, down); the straight
+/// distance where the leg passes an obstacle without a height, which no path crosses. The
+/// same both ways: a routing cost ([`argus_mtsp::Cost`]) that prices the legs as flown.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec3;
+/// // Over building1 (24.212 m): up to 26 m, 15 m across, down again.
+/// let (a, b) = (DVec3::new(50.0, 27.0, 4.0), DVec3::new(65.0, 27.0, 4.0));
+/// assert!((argus_sim::path::flight_length(&s, a, b) - (22.0 + 15.0 + 22.0)).abs() < 1e-9);
+/// ```
+pub fn flight_length(scenario: &Scenario, a: DVec3, b: DVec3) -> f64 {
+    path(scenario, a, b, (0, 1)).map_or(a.distance(b), |points| polyline_length(a, &points))
+}
+
+/// The length of the polyline from `from` through `points`, m.
+pub fn polyline_length(from: DVec3, points: &[DVec3]) -> f64 {
+    let mut at = from;
+    points
+        .iter()
+        .map(|&p| {
+            let d = at.distance(p);
+            at = p;
+            d
+        })
+        .sum()
+}
+
+/// Up from `a` to altitude `z`, across to above `b`, down to `b` (points after `a`, repeats
+/// left out).
+pub fn up_across_down(a: DVec3, b: DVec3, z: f64) -> Vec<DVec3> {
+    let mut pts = vec![a.truncate().extend(z), b.truncate().extend(z), b];
+    pts.dedup_by(|x, y| x.distance(*y) < 1e-9);
+    if pts[0].distance(a) < 1e-9 {
+        pts.remove(0);
+    }
+    pts
+}
+
+pub(crate) fn inside(poly: &[DVec2], p: DVec2) -> bool {
+    argus_core::geometry::winding_number(poly, p) != 0
+}
+
+/// Whether a drone can move straight from `a` to `b` at altitude `z`: the way's
+/// [`ceiling`] is not above it.
+pub fn clear(s: &Scenario, a: DVec2, b: DVec2, z: f64) -> bool {
+    ceiling(s, a, b).is_ok_and(|top| top <= z)
+}
