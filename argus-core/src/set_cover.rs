@@ -16,13 +16,59 @@ mod dominance;
 mod exact;
 mod lagrangian;
 mod local_search;
+mod near_optimal;
+mod system;
 mod windows;
 
 pub use exact::{exact, ExactCover, ExactError, SOLVER};
-pub use lagrangian::{near_optimal, near_optimal_in_windows, Cover, Effort};
+pub use near_optimal::{near_optimal, near_optimal_in_windows};
 pub use windows::SPLIT;
 
 use crate::order;
+
+/// How much work [`near_optimal`] may do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Effort {
+    /// Subgradient steps per part, at most.
+    pub steps: usize,
+    /// Work per part for the subgradient steps, in element visits: a part whose sets hold
+    /// `nnz` elements in all takes at most `work / nnz` steps (and at least
+    /// [`Effort::min_steps`]), so that large parts cost time in proportion to their size.
+    pub work: usize,
+    /// Subgradient steps per part, at least (below [`Effort::steps`]).
+    pub min_steps: usize,
+    /// Covers proposed by the multipliers per part, at most (spread over the steps).
+    pub covers: usize,
+    /// Steps of the row-weighting local search per part: this many, and
+    /// [`Effort::search_per_element`] more per element of the part.
+    pub search_steps: usize,
+    /// Row-weighting steps per element of a part, beside [`Effort::search_steps`].
+    pub search_per_element: usize,
+}
+
+impl Default for Effort {
+    fn default() -> Self {
+        Effort {
+            steps: 1500,
+            work: 150_000_000,
+            min_steps: 100,
+            covers: 30,
+            search_steps: 20_000,
+            search_per_element: 10,
+        }
+    }
+}
+
+/// A cover with its certificate.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Cover {
+    /// Indices of the chosen sets, in greedy order among themselves.
+    pub chosen: Vec<usize>,
+    /// A valid lower bound on the number of sets of any cover of the coverable elements.
+    pub lower_bound: usize,
+    /// Whether `chosen` meets the bound, and so is proven optimal.
+    pub optimal: bool,
+}
 
 /// A set to choose from: the elements it covers and its tie-breaking cost.
 #[derive(Debug, Clone, Copy)]

@@ -5,13 +5,18 @@
 //! file struct (type errors and unknown fields carry a JSON path) → semantic validation (every
 //! problem found, each with its JSON path). Nothing is planned from a file that failed.
 
+mod check_plan;
 mod error;
 mod plan_file;
+mod problems;
 mod scenario_file;
 mod set_system;
 mod validate;
+mod validate_camera;
+mod validate_fleet;
 mod validate_tracks;
 
+pub use check_plan::check_plan;
 pub use error::{InputError, Problem};
 pub use plan_file::{
     Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT,
@@ -22,7 +27,7 @@ pub use scenario_file::{
     FLEET_OBJECTIVES, SCENARIO_FORMAT,
 };
 pub use set_system::{SetConfiguration, SetSystem};
-pub use validate::{check_plan, validate_scenario};
+pub use validate::validate_scenario;
 
 use crate::model::Scenario;
 use serde::de::DeserializeOwned;

@@ -1,7 +1,7 @@
 //! The rules of a scenario's `tracks` (docs/formats.md lists them), and the [`Track`]s they
 //! make.
 
-use super::validate::Problems;
+use super::problems::Problems;
 use super::{RandomWalkSpec, TrackSpec};
 use crate::model::{Key, Obstacle, RandomWalk, Target, Track};
 use glam::DVec2;

@@ -11,7 +11,7 @@
 //! on ties). The random draws come from a ChaCha8 stream of a fixed seed: the same system and
 //! step count give the same cover.
 
-use super::lagrangian::System;
+use super::system::System;
 use rand::{Rng, SeedableRng};
 
 /// The smallest cover found in `steps` steps from the cover `start`; stops at once at a cover

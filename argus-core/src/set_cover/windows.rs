@@ -16,9 +16,8 @@
 //! with a fixed effort, and joined in that order.
 
 use super::dominance::undominated;
-use super::lagrangian::{
-    bound_of, improve, lagrangian, solve_part, subgradient_step, Solved, System,
-};
+use super::lagrangian::{bound_of, improve, lagrangian, solve_part, subgradient_step, Solved};
+use super::system::System;
 use super::{CandidateSet, Effort};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
