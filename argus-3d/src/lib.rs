@@ -1,6 +1,7 @@
 //! Argus in three dimensions (paper §8.1): targets are vertical rectangles, obstacles are walls
 //! and solid prisms with heights, and drones fly at chosen altitudes with a pan-tilt gimbal.
 //!
+//! - [`any`]: any scenario, the right planner ([`plan_any`]) and predicate ([`verify_any`]);
 //! - [`scene`]: the 3D shapes of a scenario (target rectangles, walls);
 //! - [`coverage`]: the exact 3D full-coverage predicate ([`Coverage3::check`]), built on
 //!   parry3d's GJK, the single source of truth in 3D;
@@ -13,6 +14,7 @@
 //! A scenario is 3D when any target or obstacle has a height ([`argus_core::Scenario::is_3d`]);
 //! it is read, validated and written with `argus_core::file` like any other.
 
+pub mod any;
 pub mod coverage;
 pub mod generate;
 pub mod planner;
@@ -21,6 +23,7 @@ pub mod slice;
 pub mod sweep;
 pub mod verify;
 
+pub use any::{plan_any, slice_options, verify_any, Planned, Planner};
 pub use coverage::{Coverage3, Pose3};
 pub use planner::{plan, plan_with_set_system, Margin, Options, METHOD, METHOD_EXACT};
 pub use sweep::Configuration3;

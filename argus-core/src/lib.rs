@@ -38,6 +38,7 @@ pub mod file;
 pub mod generate;
 pub mod geometry;
 pub mod model;
+pub mod names;
 mod order;
 pub mod perturb;
 pub mod planner;

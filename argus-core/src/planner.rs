@@ -56,16 +56,18 @@ impl fmt::Display for Method {
 }
 
 impl FromStr for Method {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "bcpf" => Ok(Method::Bcpf),
             "grid" => Ok(Method::Grid),
             "approx" => Ok(Method::Approx),
             "exact" => Ok(Method::Exact),
             "point" => Ok(Method::Point),
-            other => Err(format!(
-                "unknown method \"{other}\"; expected one of: bcpf, grid, approx, exact, point"
+            other => Err(crate::names::UnknownName::new(
+                "method",
+                other,
+                "one of: bcpf, grid, approx, exact, point",
             )),
         }
     }
@@ -329,6 +331,31 @@ pub enum Selector {
         /// Seconds; `None` waits for the proof.
         time_limit: Option<f64>,
     },
+}
+
+impl FromStr for Selector {
+    type Err = crate::names::UnknownName;
+
+    /// `near-optimal`, `greedy` or `exact` (without a time limit: the planner sets it, see
+    /// [`Selector::resolve`]).
+    ///
+    /// ```
+    /// use argus_core::planner::Selector;
+    /// assert_eq!("greedy".parse(), Ok(Selector::Greedy));
+    /// assert_eq!("exact".parse(), Ok(Selector::Exact { time_limit: None }));
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "near-optimal" => Ok(Selector::NearOptimal),
+            "greedy" => Ok(Selector::Greedy),
+            "exact" => Ok(Selector::Exact { time_limit: None }),
+            other => Err(crate::names::UnknownName::new(
+                "selection",
+                other,
+                "one of: near-optimal, greedy, exact",
+            )),
+        }
+    }
 }
 
 /// The sets a [`Selector`] chose, and for the optimum the LP bound and whether it is proven (the

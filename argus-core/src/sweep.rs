@@ -47,14 +47,16 @@ pub enum HeadingRule {
 }
 
 impl std::str::FromStr for HeadingRule {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "mid" => Ok(HeadingRule::Middle),
             "f1" => Ok(HeadingRule::F1),
             "finf" => Ok(HeadingRule::FInf),
-            other => Err(format!(
-                "unknown heading rule \"{other}\"; expected mid, f1 or finf"
+            other => Err(crate::names::UnknownName::new(
+                "heading rule",
+                other,
+                "mid, f1 or finf",
             )),
         }
     }

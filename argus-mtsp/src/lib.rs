@@ -48,7 +48,7 @@ pub use assign::{assign, AssignError, COST_RESOLUTION};
 pub use cost::{Cost, Euclidean, Matrix};
 pub use exact::{solve_exact, MAX_EXACT_STOPS};
 pub use instance::Score;
-pub use problem::{EnergyModel, Fleet, Objective, Problem, Stop, StopBounds};
+pub use problem::{EnergyModel, Fleet, Objective, Problem, Stop, StopBounds, UnknownObjective};
 pub use solution::{RouteReport, Solution, SolveError};
 pub use solve::{solve, SolveOptions};
 pub use tsplib::{Distance, EdgeWeight, Tsplib, TsplibError};

@@ -91,18 +91,26 @@ impl Objective {
 }
 
 impl std::str::FromStr for Objective {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = UnknownObjective;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "min-max" => Ok(Objective::MinMax),
             "min-sum" => Ok(Objective::MinSum),
             "energy" => Ok(Objective::Energy),
-            other => Err(format!(
-                "unknown objective \"{other}\"; expected min-max, min-sum or energy"
-            )),
+            other => Err(UnknownObjective(other.to_string())),
         }
     }
 }
+
+/// A routing objective that is none of `min-max`, `min-sum` and `energy` (the name given).
+///
+/// ```
+/// let e = "fastest".parse::<argus_mtsp::Objective>().unwrap_err();
+/// assert_eq!(e.to_string(), "unknown objective \"fastest\"; expected min-max, min-sum or energy");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown objective \"{0}\"; expected min-max, min-sum or energy")]
+pub struct UnknownObjective(pub String);
 
 /// Bounds on how many stops each drone visits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -91,6 +91,37 @@ impl Environment {
         }
     }
 
+    /// This environment with [`Environment::gnss`]'s receiver of σ `sigma_m` instead of its
+    /// own (wind, seed and the rest kept).
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// let e = Environment { seed: 7, ..Environment::CALM }.with_gnss(0.5);
+    /// assert_eq!((e.gnss_sigma_m, e.gnss_vertical_sigma_m, e.seed), (0.5, 0.25, 7));
+    /// ```
+    pub fn with_gnss(self, sigma_m: f64) -> Environment {
+        let receiver = Environment::gnss(sigma_m);
+        Environment {
+            gnss_sigma_m: receiver.gnss_sigma_m,
+            gnss_vertical_sigma_m: receiver.gnss_vertical_sigma_m,
+            heading_sigma: receiver.heading_sigma,
+            ..self
+        }
+    }
+
+    /// How far the cameras of a plan flown here should stay from walls: `standoff_m` plus
+    /// [`GNSS_SIGMAS`] standard deviations of the GNSS error (a drone is wherever the error
+    /// puts it); `None` (the planner's own standoff) with a perfect estimate.
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// assert_eq!(Environment::CALM.standoff_m(1.0), None);
+    /// assert_eq!(Environment::gnss(0.5).standoff_m(1.0), Some(3.0));
+    /// ```
+    pub fn standoff_m(&self, standoff_m: f64) -> Option<f64> {
+        (self.gnss_sigma_m > 0.0).then_some(standoff_m + GNSS_SIGMAS * self.gnss_sigma_m)
+    }
+
     /// The GNSS error's shares of σ: (each drone's own, the fleet's common).
     fn shares(&self) -> (f64, f64) {
         let own = self.gnss_own_share.clamp(0.0, 1.0);

@@ -38,7 +38,7 @@ use std::fmt;
 pub enum RouteError {
     /// `fleet.objective` names no objective.
     #[error("{0}")]
-    Objective(String),
+    Objective(#[from] argus_mtsp::UnknownObjective),
     /// The routing problem is invalid or infeasible (e.g. over the battery).
     #[error("fleet: {0}")]
     Solve(#[from] SolveError),
@@ -118,7 +118,7 @@ pub fn route(
     fleet: &Fleet,
     seed: u64,
 ) -> Result<Routing, RouteError> {
-    let objective: Objective = fleet.objective.parse().map_err(RouteError::Objective)?;
+    let objective: Objective = fleet.objective.parse()?;
     let points: Vec<DVec3> = std::iter::once(fleet.depot)
         .chain(
             plan.cameras

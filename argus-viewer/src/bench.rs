@@ -34,14 +34,18 @@ use std::time::Instant;
 /// The largest scenario `approx` and `exact` are run on.
 pub const SMALL: usize = 30;
 
-/// What to run.
-#[derive(Debug, Clone, PartialEq)]
+/// What to run: the arguments of `argus bench`.
+#[derive(Debug, Clone, PartialEq, clap::Args)]
 pub struct BenchOptions {
-    /// Seeds per point (the paper: 10).
-    pub seeds: u64,
-    /// Directory for `bench.csv` and the plots.
+    /// Directory for bench.csv, targets.svg, r_max.svg and aov.svg.
+    #[arg(long, default_value = "bench", value_name = "DIR")]
     pub out: PathBuf,
-    /// Two values per sweep and the fast methods only, for a smoke run.
+    /// Random scenarios per point (the paper: 10).
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    pub seeds: u64,
+    /// Two values per sweep and four methods (approx, exact, bcpf-0.1, grid-10): a smoke
+    /// run.
+    #[arg(long)]
     pub quick: bool,
 }
 

@@ -9,10 +9,8 @@
 
 pub mod bench;
 pub mod commands;
-pub mod fleet;
 pub mod mcap;
 pub mod recording;
-pub mod route;
 
 /// A failed command: the message for stderr and the exit code.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -8,24 +8,75 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 /// Arguments of `argus route`.
-#[derive(Debug, Clone)]
+#[derive(Debug, clap::Args)]
 pub struct RouteArgs {
-    /// The `.tsp` file.
+    /// The TSPLIB .tsp file (EUC_2D, CEIL_2D, ATT or GEO, with NODE_COORD_SECTION).
     pub instance: PathBuf,
     /// Number of drones (salesmen).
+    #[arg(long, default_value_t = 1, value_name = "M")]
     pub drones: usize,
-    /// What to minimise.
+    /// What to minimise: min-max (longest route), min-sum (total length).
+    #[arg(long, default_value = "min-max")]
     pub objective: Objective,
-    /// Depot, 1-based TSPLIB node number.
+    /// The depot's node number.
+    #[arg(long, default_value_t = 1, value_name = "NODE")]
     pub depot: usize,
-    /// Per-drone stop bounds.
-    pub bounds: StopBounds,
-    /// Search budget.
-    pub options: SolveOptions,
-    /// Distance rule.
+    /// Every drone visits at least this many nodes.
+    #[arg(long, default_value_t = 0, value_name = "A")]
+    pub min_stops: usize,
+    /// No drone visits more than this many nodes [default: no limit].
+    #[arg(long, value_name = "B")]
+    pub max_stops: Option<usize>,
+    /// Stop searching after this many seconds.
+    #[arg(long, default_value_t = 10.0, value_name = "S")]
+    pub time_limit: f64,
+    /// Ruin-and-recreate iterations at most.
+    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
+    pub iterations: usize,
+    /// Stop when the best routing has not improved for this many iterations.
+    #[arg(long, default_value_t = 20_000, value_name = "N")]
+    pub patience: usize,
+    /// Random seed of the search.
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub seed: u64,
+    /// Distances: real (floating point, as the mTSPLib min-max tables) or rounded
+    /// (TSPLIB's integer rule, as TSPLIB optima).
+    #[arg(long, default_value = "real", value_parser = parse_distance)]
     pub distance: Distance,
-    /// Print JSON instead of text.
+    /// Print JSON.
+    #[arg(long)]
     pub json: bool,
+}
+
+impl RouteArgs {
+    /// The per-drone stop bounds the flags set.
+    pub fn bounds(&self) -> StopBounds {
+        StopBounds {
+            min_stops: self.min_stops,
+            max_stops: self.max_stops.unwrap_or(usize::MAX),
+        }
+    }
+
+    /// The search budget the flags set.
+    pub fn options(&self) -> SolveOptions {
+        SolveOptions {
+            seed: self.seed,
+            iterations: self.iterations,
+            patience: self.patience,
+            time_limit: seconds(self.time_limit),
+            target: None,
+        }
+    }
+}
+
+fn parse_distance(s: &str) -> Result<Distance, String> {
+    match s {
+        "real" => Ok(Distance::Real),
+        "rounded" => Ok(Distance::Rounded),
+        other => Err(format!(
+            "unknown distance \"{other}\"; expected real or rounded"
+        )),
+    }
 }
 
 /// Route the instance and print value, routes (TSPLIB node numbers) and time.
@@ -46,11 +97,11 @@ pub fn route(args: &RouteArgs) -> Result<Output, CliError> {
         stops: vec![Stop::default(); n - 1],
         fleet: Fleet::new(args.drones),
         objective: args.objective,
-        bounds: args.bounds,
+        bounds: args.bounds(),
         energy: Default::default(),
         cost: Box::new(t.matrix(depot, args.distance)),
     };
-    let s = solve(&problem, &args.options).map_err(CliError::input)?;
+    let s = solve(&problem, &args.options()).map_err(CliError::input)?;
     // Matrix index i ≥ 1 is the i-th non-depot node in file order.
     let node_of = |stop: usize| {
         let i = stop + 1;
