@@ -156,8 +156,8 @@ pub fn plan_any(
     }
 }
 
-/// Verify `plan` with the predicate of the scenario's kind: [`crate::verify`] when it has
-/// heights, [`argus_core::verify`] otherwise.
+/// Verify `plan` with the predicate of the scenario's kind: [`crate::verify()`] when it has
+/// heights, [`argus_core::verify()`] otherwise.
 pub fn verify_any(scenario: &Scenario, plan: &Plan) -> Verification {
     if scenario.is_3d() {
         crate::verify(scenario, plan)

@@ -38,7 +38,7 @@ pub fn near_optimal(universe: usize, sets: &[CandidateSet<'_>], effort: Effort) 
 }
 
 /// [`near_optimal`], a part of more than [`SPLIT`](super::SPLIT) elements solved window by window
-/// ([`super::windows`]): `window[e]` names the window of element `e` (elements of a window
+/// (the `windows` module): `window[e]` names the window of element `e` (elements of a window
 /// should lie near one another), for every element, or `window` is empty and no part is
 /// split.
 ///

@@ -1,6 +1,9 @@
 //! The commands that read a plan without planning: `argus view` (record it), `argus verify`
 //! (check it) and `argus perturb` (check it under pose errors).
 
+// Flag docs are clap's help text, where `M[,DEG[,VM[,TILT]]]` is syntax, not a link.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use super::{describe, scenario_depot, RecordArgs};
 use crate::recording::Recording;
 use crate::{CliError, Output};

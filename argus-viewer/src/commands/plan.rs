@@ -1,6 +1,9 @@
 //! `argus plan`: plan a scenario with the right planner, route a fleet if asked, write the
 //! plan, summarise on stderr.
 
+// Flag docs are clap's help text, where `M[,DEG[,VM[,TILT]]]` is syntax, not a link.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use super::parse::parse_altitudes;
 use super::progress::with_spinner;
 use super::{record, route_plan, scenario_depot, write_file, write_or_print, RecordArgs};

@@ -1,6 +1,9 @@
 //! `argus simulate`: plan, route a fleet and fly it in the rapier3d simulation, or, when the
 //! targets move, watch them; summarise on stderr, record if asked.
 
+// Flag docs are clap's help text, where `M[,DEG[,VM[,TILT]]]` is syntax, not a link.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use super::parse::{parse_failure, parse_wind};
 use super::progress::sim_bar;
 use super::summary::{sim_summary, watch_summary};
