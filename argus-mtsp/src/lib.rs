@@ -39,6 +39,7 @@ mod cost;
 mod exact;
 mod instance;
 mod problem;
+mod route;
 mod search;
 mod solution;
 mod solve;
