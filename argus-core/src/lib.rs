@@ -45,6 +45,7 @@ pub mod planner;
 pub mod point;
 pub mod set_cover;
 pub mod spatial;
+pub mod study;
 pub mod sweep;
 pub mod tolerance;
 pub mod verify;
