@@ -37,6 +37,14 @@ fn bench_plan(c: &mut Criterion) {
     group.bench_function("random 140 targets", |b| {
         b.iter(|| plan(&r140, &options).unwrap())
     });
+    // Baseline in the same run: the paper's greedy selection instead of the near-optimal one.
+    let greedy = PlanOptions {
+        selector: argus_core::planner::Selector::Greedy,
+        ..PlanOptions::default()
+    };
+    group.bench_function("random 140 targets, greedy", |b| {
+        b.iter(|| plan(&r140, &greedy).unwrap())
+    });
     // Baseline in the same run: the middle of each feasible arc instead of the f1 heading.
     let middle = PlanOptions {
         heading: argus_core::sweep::HeadingRule::Middle,
