@@ -13,6 +13,17 @@
 //!
 //! A scenario is 3D when any target or obstacle has a height ([`argus_core::Scenario::is_3d`]);
 //! it is read, validated and written with `argus_core::file` like any other.
+//!
+//! Plan the shipped plaza over its flying altitudes and check the plan with the 3D predicate:
+//!
+//! ```
+//! let plaza = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+//! let plan = argus_3d::plan(&plaza, &argus_3d::Options::default()).unwrap();
+//! assert_eq!(plan.cameras.len(), 11);
+//! assert_eq!(plan.stats.lower_bound, Some(11)); // the fewest over these configurations
+//! let verification = argus_3d::verify(&plaza, &plan);
+//! assert!(verification.passed());
+//! ```
 
 pub mod any;
 pub mod coverage;

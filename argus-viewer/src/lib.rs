@@ -1,11 +1,26 @@
 //! # argus-viewer
 //!
-//! The `argus` command-line tool's commands, as functions that take parsed arguments and
-//! return what to print and the exit code, so they can be tested without a process. The
-//! binary (`src/main.rs`) only parses flags with clap and calls these.
+//! The `argus` command-line tool's commands ([`commands`], [`bench`]), as functions that take
+//! parsed arguments and return what to print and the exit code, so they can be tested without
+//! a process, and Argus's recordings: Rerun ([`recording`]) and MCAP ([`mcap`]). The binary
+//! (`src/main.rs`) only parses flags with clap and calls these.
 //!
 //! Exit codes: 0 success, 1 a plan failed verification, 2 bad input (file, field and problem
 //! named on stderr; nothing written).
+//!
+//! A command called as the binary calls it:
+//!
+//! ```
+//! use argus_viewer::commands::inspect::{verify, VerifyArgs};
+//! let args = VerifyArgs {
+//!     scenario: "../datasets/testbed-1.json".into(),
+//!     plan: "../datasets/testbed-1.json".into(), // not a plan
+//!     tolerance: None,
+//! };
+//! let e = verify(&args).unwrap_err();
+//! assert_eq!(e.code, 2);
+//! assert!(e.message.contains("testbed-1.json"), "{}", e.message);
+//! ```
 
 pub mod bench;
 pub mod commands;
