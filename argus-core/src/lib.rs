@@ -36,6 +36,7 @@ pub mod coverage;
 pub mod cpf;
 pub mod file;
 pub mod generate;
+pub mod geo;
 pub mod geometry;
 pub mod model;
 pub mod names;
