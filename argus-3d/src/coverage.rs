@@ -62,6 +62,7 @@
 //!     fleet: None,
 //!     altitudes: Default::default(),
 //!     tracks: Vec::new(),
+//!     origin: None,
 //! };
 //! let coverage = Coverage3::new(&s);
 //! // 8 m in front, 4 m up, looking back and down at the person's centre.

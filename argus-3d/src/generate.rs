@@ -252,6 +252,7 @@ fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {
     Some(ScenarioFile {
         format: SCENARIO_FORMAT.to_string(),
         name: None,
+        origin: None,
         camera: CameraSpec {
             vertical_aov_deg: Some(vertical),
             ..CameraSpec::new(aov, r_max)

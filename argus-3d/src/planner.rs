@@ -158,6 +158,7 @@ pub struct Candidate3 {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let p = plan(&s, &Options::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);
@@ -277,6 +278,7 @@ fn plan_impl(
     let plan = Plan {
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
+        origin: scenario.origin,
         method: match options.selector {
             Selector::Greedy | Selector::NearOptimal => METHOD,
             Selector::Exact { .. } => METHOD_EXACT,

@@ -32,6 +32,7 @@ pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let mut p = plan(&s, &Options::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

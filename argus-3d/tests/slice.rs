@@ -101,6 +101,7 @@ fn the_slice_never_calls_an_occluded_position_free() {
             fleet: None,
             altitudes: Default::default(),
             tracks: Vec::new(),
+            origin: None,
         };
         let exact = Coverage3::new(&s);
         let behind = wall.footprint().midpoint() - (target_rect.a + target_rect.b) * 0.5;

@@ -55,6 +55,7 @@
 //!     fleet: None,
 //!     altitudes: Default::default(),
 //!     tracks: Vec::new(),
+//!     origin: None,
 //! };
 //! let coverage = Coverage::new(&scenario);
 //! // 1.5 m in front, looking back at it (heading −90°).
@@ -299,6 +300,7 @@ impl<'s> Coverage<'s> {
     ///     fleet: None,
     ///     altitudes: Default::default(),
     ///     tracks: Vec::new(),
+    ///     origin: None,
     /// };
     /// let coverage = Coverage::new(&s);
     /// let mut view = coverage.view(DVec2::new(0.5, 2.0));

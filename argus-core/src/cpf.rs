@@ -99,6 +99,7 @@ impl Cpf {
     ///     fleet: None,
     ///     altitudes: Default::default(),
     ///     tracks: Vec::new(),
+    ///     origin: None,
     /// };
     /// let coverage = Coverage::new(&s);
     /// let cpf = Cpf::new(&coverage, 0);
@@ -256,6 +257,7 @@ mod tests {
             fleet: None,
             altitudes: Default::default(),
             tracks: Vec::new(),
+            origin: None,
         }
     }
 

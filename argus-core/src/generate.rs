@@ -178,6 +178,7 @@ pub fn generate(o: &GenerateOptions) -> Result<ScenarioFile, GenerateError> {
         fleet: None,
         altitudes: None,
         tracks: Vec::new(),
+        origin: None,
     })
 }
 

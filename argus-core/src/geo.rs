@@ -16,6 +16,8 @@
 //! ```
 
 use glam::{DMat3, DVec3};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// WGS84 semi-major axis, m.
 pub const WGS84_A: f64 = 6_378_137.0;
@@ -30,9 +32,15 @@ pub const LATITUDE_ITERATIONS: usize = 6;
 /// First eccentricity squared, `f (2 − f)`.
 const E2: f64 = WGS84_F * (2.0 - WGS84_F);
 
-/// A WGS84 position: latitude and longitude in degrees, altitude in metres above the
-/// ellipsoid's reference (a scenario's `origin.alt_m` is the altitude of its frame's z = 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A WGS84 position: latitude and longitude in degrees, altitude in metres (a scenario's
+/// `origin`: where its frame's (0, 0, 0) is, `alt_m` the altitude of its z = 0 above mean sea
+/// level).
+///
+/// The conversions take `alt_m` as the height above the ellipsoid. Mean sea level lies up to
+/// about 100 m from it (the geoid); that shifts the local frame's scale by at most 16 ppm, below
+/// 2 cm at a kilometre from the origin. Give the ellipsoidal height where that matters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Geodetic {
     /// Latitude, degrees north, in [−90, 90].
     pub lat_deg: f64,
@@ -66,12 +74,11 @@ impl Geodetic {
         let r = p.x.hypot(p.y);
         // φ ← atan2(z + e² N sin φ, r), from the latitude of a sphere.
         let mut lat = p.z.atan2(r * (1.0 - E2));
-        let mut n = WGS84_A;
         for _ in 0..LATITUDE_ITERATIONS {
-            n = WGS84_A / (1.0 - E2 * lat.sin().powi(2)).sqrt();
+            let n = WGS84_A / (1.0 - E2 * lat.sin().powi(2)).sqrt();
             lat = (p.z + E2 * n * lat.sin()).atan2(r);
         }
-        n = WGS84_A / (1.0 - E2 * lat.sin().powi(2)).sqrt();
+        let n = WGS84_A / (1.0 - E2 * lat.sin().powi(2)).sqrt();
         // The height along the normal, without dividing by cos φ (exact at the poles too).
         let alt = r * lat.cos() + p.z * lat.sin() - n * (1.0 - E2 * lat.sin().powi(2));
         Geodetic {

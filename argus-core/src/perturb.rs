@@ -113,6 +113,7 @@ pub fn perturbed_with(
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let error = PoseTolerance::planar(0.5, 2f64.to_radians());
 /// s.camera.tolerance = error;

@@ -195,6 +195,7 @@ pub fn check_time_limit(time_limit: Option<f64>) -> Result<(), PlanError> {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let p = plan(&scenario, &PlanOptions::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);
@@ -255,6 +256,7 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let options = PlanOptions::default();
 /// let (plan, trace) = plan_with(&scenario, &options, false).unwrap();
@@ -425,6 +427,7 @@ fn select_with(
     let plan = Plan {
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
+        origin: scenario.origin,
         method: method.to_string(),
         cameras,
         uncoverable,

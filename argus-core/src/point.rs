@@ -40,6 +40,7 @@ pub const METHOD: &str = "point";
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let p = point::plan(&s, 0.1);
 /// assert_eq!(p.cameras.len(), 1); // two blips, one camera...
@@ -110,6 +111,7 @@ pub fn plan(scenario: &Scenario, eps_a: f64) -> Plan {
     Plan {
         format: PLAN_FORMAT.to_string(),
         scenario: scenario.name.clone(),
+        origin: scenario.origin,
         method: METHOD.to_string(),
         cameras,
         uncoverable: Vec::new(),

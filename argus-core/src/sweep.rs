@@ -81,6 +81,7 @@ impl std::str::FromStr for HeadingRule {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let configs = sweep(&Coverage::new(&s), DVec2::new(0.0, 3.0));
 /// assert_eq!(configs.len(), 1);
@@ -122,6 +123,7 @@ pub struct SweepScratch {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let coverage = Coverage::new(&s);
 /// let mut scratch = SweepScratch::default();
@@ -385,6 +387,7 @@ mod tests {
             fleet: None,
             altitudes: Default::default(),
             tracks: Vec::new(),
+            origin: None,
         }
     }
 

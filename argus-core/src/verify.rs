@@ -158,6 +158,7 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let mut p = plan(&s, &PlanOptions::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

@@ -32,6 +32,7 @@
 //! #     fleet: None,
 //! #     altitudes: Default::default(),
 //! #     tracks: Vec::new(),
+//! #     origin: None,
 //! # };
 //! let fleet = Fleet { altitude: 2.0, dwell_s: 1.0, ..Fleet::with_drones(1) };
 //! let mut plan = plan(&scenario, &PlanOptions::default()).unwrap();

@@ -18,6 +18,7 @@
 //!     fleet: None,
 //!     altitudes: Default::default(),
 //!     tracks: Vec::new(),
+//!     origin: None,
 //! };
 //! let mut plan = plan(&scenario, &PlanOptions::default()).unwrap();
 //! let routing = argus_sim::route(&scenario, &plan, &Fleet::with_drones(2), 1).unwrap();

@@ -156,6 +156,7 @@ mod tests {
             fleet: None,
             altitudes: Default::default(),
             tracks: Vec::new(),
+            origin: None,
         }
     }
 

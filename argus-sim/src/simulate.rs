@@ -127,6 +127,7 @@ fn run(
     let no_plan = Plan {
         format: argus_core::file::PLAN_FORMAT.into(),
         scenario: scenario.name.clone(),
+        origin: scenario.origin,
         method: String::new(),
         cameras: Vec::new(),
         uncoverable: Vec::new(),

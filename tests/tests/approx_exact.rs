@@ -143,6 +143,7 @@ fn a_walled_in_target_is_explained_by_every_method() {
         fleet: None,
         altitudes: Default::default(),
         tracks: Vec::new(),
+        origin: None,
     };
     for method in [Method::Bcpf, Method::Grid, Method::Approx, Method::Exact] {
         let p = planned(&s, method);

@@ -126,6 +126,22 @@ fn negative_r_min_is_refused() {
 }
 
 #[test]
+fn an_origin_off_the_globe_is_refused() {
+    let mut v = base();
+    v["origin"] = json!({"lat_deg": 95.0, "lon_deg": -181.5, "alt_m": 12.0});
+    refused_value(
+        v,
+        &[
+            "origin.lat_deg: is 95, expected a value in [-90, 90] (degrees, WGS84)",
+            "origin.lon_deg: is -181.5, expected a value in [-180, 180] (degrees, WGS84)",
+        ],
+    );
+    let mut v = base();
+    v["origin"] = json!({"lat_deg": 52.2, "lon_deg": 0.12});
+    refused_value(v, &["alt_m"]);
+}
+
+#[test]
 fn r_min_not_below_r_max_is_refused() {
     let mut v = base();
     v["camera"]["r_min"] = json!(2.0);

@@ -33,6 +33,7 @@ fn scene(targets: Vec<Target>, obstacles: Vec<Obstacle>) -> Scenario {
         fleet: None,
         altitudes: Default::default(),
         tracks: Vec::new(),
+        origin: None,
     }
 }
 

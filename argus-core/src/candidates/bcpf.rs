@@ -32,6 +32,7 @@ use rayon::prelude::*;
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let c = BcpfSampling::default().candidates(&s);
 /// assert!(c.len() > 30);

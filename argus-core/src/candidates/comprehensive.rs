@@ -52,6 +52,7 @@ use std::f64::consts::{PI, TAU};
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let c = Comprehensive::default().candidates(&s);
 /// assert!(c.len() > 50);

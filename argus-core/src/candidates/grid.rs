@@ -19,6 +19,7 @@ use glam::DVec2;
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// // The box [-10, 11] × [-10, 10] at 5 m: 5 × 5 points.
 /// assert_eq!(GridSampling { eps: 5.0 }.candidates(&s).len(), 25);

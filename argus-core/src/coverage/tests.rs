@@ -29,6 +29,7 @@ fn scene(camera: Camera, targets: Vec<Target>, obstacles: Vec<Obstacle>) -> Scen
         fleet: None,
         altitudes: Default::default(),
         tracks: Vec::new(),
+        origin: None,
     }
 }
 

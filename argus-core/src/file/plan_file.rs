@@ -31,6 +31,9 @@ pub struct Plan {
     /// exactly as written). `argus verify` checks with it unless told otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<PlanTolerance>,
+    /// The scenario's `origin`, copied: where the plan's frame is on Earth.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<crate::geo::Geodetic>,
 }
 
 impl Plan {

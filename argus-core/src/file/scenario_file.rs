@@ -31,6 +31,10 @@ pub struct ScenarioFile {
     /// 3D: the flying altitudes to consider (default 2 m to 20 m every 2 m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitudes: Option<AltitudesSpec>,
+    /// Where the local frame is on Earth: the WGS84 position of (0, 0, 0) (x east, y north, z
+    /// up). Needed to export missions and GeoJSON; plans copy it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<crate::geo::Geodetic>,
     /// Moving targets (`argus simulate` replans as they move); at most one track per target,
     /// the others stand still. Planning, verifying and recording use the poses at t = 0.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

@@ -7,6 +7,7 @@ use super::validate_camera::validate_camera;
 use super::validate_fleet::{validate_altitudes, validate_fleet};
 use super::validate_tracks::validate_tracks;
 use super::{ObstacleSpec, Problem, ScenarioFile, TargetSpec};
+use crate::geo::Geodetic;
 use crate::geometry::segment::segments_meet_other_than_shared_end;
 use crate::model::{Altitudes, Obstacle, Scenario, Target};
 use glam::DVec2;
@@ -41,6 +42,9 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
         None => Altitudes::default(),
     };
     let fleet = f.fleet.as_ref().and_then(|fl| validate_fleet(fl, &mut p));
+    if let Some(o) = &f.origin {
+        validate_origin(o, &mut p);
+    }
     let targets: Vec<Target> = targets.into_iter().map(|(_, t)| t).collect();
     // Tracks are checked against valid targets and obstacles only.
     let tracks = if p.0.is_empty() {
@@ -59,7 +63,24 @@ pub fn validate_scenario(f: &ScenarioFile, default_name: &str) -> Result<Scenari
         fleet,
         altitudes,
         tracks,
+        origin: f.origin,
     })
+}
+
+/// The origin: a WGS84 latitude in [−90°, 90°], longitude in [−180°, 180°], a finite altitude.
+fn validate_origin(o: &Geodetic, p: &mut Problems) {
+    for (path, v, limit) in [
+        ("origin.lat_deg", o.lat_deg, 90.0),
+        ("origin.lon_deg", o.lon_deg, 180.0),
+    ] {
+        if p.finite(path, v) && v.abs() > limit {
+            p.add(
+                path,
+                format!("is {v}, expected a value in [-{limit}, {limit}] (degrees, WGS84)"),
+            );
+        }
+    }
+    p.finite("origin.alt_m", o.alt_m);
 }
 
 /// The ids seen so far, each with the path of its first use: target and obstacle ids share

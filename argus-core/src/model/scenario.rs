@@ -22,6 +22,8 @@ pub struct Scenario {
     pub altitudes: Altitudes,
     /// How targets move, at most one track per target; empty when they all stand still.
     pub tracks: Vec<super::Track>,
+    /// Where the frame is on Earth (WGS84 position of (0, 0, 0)), when geo-referenced.
+    pub origin: Option<crate::geo::Geodetic>,
 }
 
 /// The flying altitudes a 3D planner considers: `min, min + step, …` up to `max`.
@@ -147,6 +149,7 @@ impl Scenario {
     ///     fleet: None,
     ///     altitudes: Default::default(),
     ///     tracks: Vec::new(),
+    ///     origin: None,
     /// };
     /// let gnss = s.with_tolerance(PoseTolerance::planar(1.5, 0.0));
     /// assert_eq!(gnss.camera.tolerance.horizontal, 1.5);

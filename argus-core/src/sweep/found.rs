@@ -18,6 +18,7 @@ use glam::DVec2;
 ///     fleet: None,
 ///     altitudes: Default::default(),
 ///     tracks: Vec::new(),
+///     origin: None,
 /// };
 /// let coverage = Coverage::new(&s);
 /// let mut found = Found::default();
