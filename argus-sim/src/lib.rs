@@ -6,6 +6,7 @@
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
 //! - [`mission`]: each drone's tasks: transits, captures, landing;
+//! - [`export`]: the same missions for PX4 and ArduPilot (QGroundControl `.plan`, QGC WPL);
 //! - [`path`]: the climb-over paths through the scene and their lengths;
 //! - [`route()`]: a fixed fleet's routes over a plan's cameras (`argus-mtsp`, legs priced as
 //!   the drones fly them);
@@ -48,6 +49,7 @@ pub mod controller;
 mod drone;
 pub mod environment;
 mod error;
+pub mod export;
 mod fleet;
 pub mod mission;
 mod options;

@@ -1,6 +1,7 @@
 //! The `argus` binary: parse flags, call [`argus_viewer::commands`], print, exit.
 
 use argus_viewer::bench::{bench, BenchOptions};
+use argus_viewer::commands::export::{self, ExportArgs};
 use argus_viewer::commands::generate::{self, GenerateArgs};
 use argus_viewer::commands::inspect::{self, PerturbArgs, VerifyArgs, ViewArgs};
 use argus_viewer::commands::plan::{self, PlanArgs};
@@ -57,6 +58,14 @@ enum Command {
         after_help = "Example:\n  argus plan datasets/paper-large.json --tolerance 1.5,3 -o robust.plan.json\n  argus perturb datasets/paper-large.json robust.plan.json --error 1.5,3 --trials 1000"
     )]
     Perturb(PerturbArgs),
+    /// Write a routed plan of a geo-referenced scenario as missions for real drones: one
+    /// file per drone (QGroundControl .plan or QGC WPL) for PX4 or ArduPilot, with take-off,
+    /// the climb-over transits, a waypoint per camera with its heading, gimbal pitch and one
+    /// shot, and return to launch.
+    #[command(
+        after_help = "Example:\n  argus plan site.json --drones 2 --tolerance 1.5,3 -o site.plan.json\n  argus export site.json site.plan.json --format qgc-plan --firmware px4 -o missions/"
+    )]
+    Export(ExportArgs),
     /// Write a random scenario as in the paper's simulation study (§7.2).
     #[command(after_help = "Example:\n  argus generate --targets 140 --seed 7 -o random-140.json")]
     Generate(GenerateArgs),
@@ -84,6 +93,7 @@ fn run(cli: Cli) -> Result<Output, CliError> {
         Command::View(args) => inspect::view(&args),
         Command::Verify(args) => inspect::verify(&args),
         Command::Perturb(args) => inspect::perturb(&args),
+        Command::Export(args) => export::export(&args),
         Command::Generate(args) => generate::generate(&args),
         Command::Route(args) => route::route(&args),
         Command::Bench(args) => bench(&args),

@@ -1,6 +1,7 @@
 //! The subcommands, as functions of their parsed arguments that return what to print and the
 //! exit code: each command's flags are declared once, on its `clap::Args` struct beside it.
 
+pub mod export;
 pub mod generate;
 pub mod inspect;
 mod parse;
