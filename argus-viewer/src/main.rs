@@ -3,6 +3,7 @@
 use argus_viewer::bench::{bench, BenchOptions};
 use argus_viewer::commands::export::{self, ExportArgs};
 use argus_viewer::commands::generate::{self, GenerateArgs};
+use argus_viewer::commands::geojson::{self, ExportGeojsonArgs, ImportArgs};
 use argus_viewer::commands::inspect::{self, PerturbArgs, VerifyArgs, ViewArgs};
 use argus_viewer::commands::plan::{self, PlanArgs};
 use argus_viewer::commands::route::{self, RouteArgs};
@@ -66,6 +67,19 @@ enum Command {
         after_help = "Example:\n  argus plan site.json --drones 2 --tolerance 1.5,3 -o site.plan.json\n  argus export site.json site.plan.json --format qgc-plan --firmware px4 -o missions/"
     )]
     Export(ExportArgs),
+    /// Write a plan onto the map: its targets, obstacles, cameras (points with heading, tilt
+    /// and the targets each covers) and routes as a GeoJSON FeatureCollection.
+    #[command(
+        after_help = "Example:\n  argus export-geojson datasets/field-sitl.json field.plan.json -o field.geojson"
+    )]
+    ExportGeojson(ExportGeojsonArgs),
+    /// Make a scenario of a site drawn in a GIS tool: a GeoJSON FeatureCollection of targets
+    /// (LineStrings, "role": "target") and obstacles (LineStrings, "role": "obstacle", and
+    /// Polygons), in WGS84, turned into local metres about an origin.
+    #[command(
+        after_help = "Example:\n  argus import datasets/field-sitl.geojson --origin 47.397742,8.545594,488 --aov 100 --r-max 20 -o site.json"
+    )]
+    Import(ImportArgs),
     /// Write a random scenario as in the paper's simulation study (§7.2).
     #[command(after_help = "Example:\n  argus generate --targets 140 --seed 7 -o random-140.json")]
     Generate(GenerateArgs),
@@ -94,6 +108,8 @@ fn run(cli: Cli) -> Result<Output, CliError> {
         Command::Verify(args) => inspect::verify(&args),
         Command::Perturb(args) => inspect::perturb(&args),
         Command::Export(args) => export::export(&args),
+        Command::Import(args) => geojson::import(&args),
+        Command::ExportGeojson(args) => geojson::export_geojson(&args),
         Command::Generate(args) => generate::generate(&args),
         Command::Route(args) => route::route(&args),
         Command::Bench(args) => bench(&args),

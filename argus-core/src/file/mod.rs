@@ -7,6 +7,7 @@
 
 mod check_plan;
 mod error;
+mod geojson;
 mod plan_file;
 mod problems;
 mod scenario_file;
@@ -18,6 +19,7 @@ mod validate_tracks;
 
 pub use check_plan::check_plan;
 pub use error::{InputError, Problem};
+pub use geojson::{import_geojson, plan_to_geojson, ImportOptions, NoOrigin};
 pub use plan_file::{
     Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT,
 };

@@ -3,6 +3,7 @@
 
 pub mod export;
 pub mod generate;
+pub mod geojson;
 pub mod inspect;
 mod parse;
 pub mod plan;
