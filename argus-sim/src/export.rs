@@ -190,13 +190,12 @@ pub enum ExportError {
 ///
 /// ```
 /// use argus_sim::export::{missions, Firmware};
-/// let mut s = argus_core::file::read_scenario("../datasets/testbed-5.json".as_ref()).unwrap();
-/// s.origin = Some(argus_core::geo::Geodetic { lat_deg: 47.397742, lon_deg: 8.545594, alt_m: 488.0 });
-/// s.fleet = Some(argus_core::model::Fleet { altitude: 2.0, ..argus_core::model::Fleet::with_drones(1) });
+/// // Geo-referenced, with a fleet of two drones.
+/// let s = argus_core::file::read_scenario("../datasets/field-sitl.json".as_ref()).unwrap();
 /// let mut plan = argus_core::plan(&s, &Default::default()).unwrap();
 /// plan.routes = argus_sim::route(&s, &plan, s.fleet.as_ref().unwrap(), 1).unwrap().routes;
 /// let m = missions(&s, &plan, Firmware::Px4).unwrap();
-/// assert_eq!(m.len(), 1);
+/// assert_eq!(m.len(), 2);
 /// assert_eq!(m[0].items.first().unwrap().command, 22); // take-off
 /// assert_eq!(m[0].items.last().unwrap().command, 20); // return to launch
 /// ```
@@ -219,7 +218,7 @@ pub fn missions(
     let frame = EnuFrame::new(origin);
     let o = SimOptions::for_fleet(fleet, Environment::of(fleet));
     let pads = o.pads();
-    let tasks = missions_of(scenario, plan, &o)?;
+    let tasks = o.missions(scenario, plan)?;
     let radius = match plan.pose_tolerance().horizontal {
         r if r > 0.0 => r,
         _ => DEFAULT_ACCEPTANCE_M,
@@ -251,22 +250,6 @@ pub fn missions(
         })
         .collect();
     Ok(out)
-}
-
-/// The simulation's task lists for `plan`'s routes.
-fn missions_of(
-    scenario: &Scenario,
-    plan: &Plan,
-    o: &SimOptions,
-) -> Result<Vec<Vec<Task>>, MissionError> {
-    crate::mission::missions(
-        scenario,
-        plan,
-        o.pads(),
-        o.altitude,
-        o.dwell_s,
-        o.environment.clearance_m(),
-    )
 }
 
 /// What one drone's items are written with.

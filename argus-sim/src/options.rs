@@ -93,6 +93,23 @@ impl SimOptions {
         }
     }
 
+    /// Every drone's tasks for `plan`'s routes, flown with these options' pads, altitude,
+    /// dwell and the environment's clearance.
+    pub(crate) fn missions(
+        &self,
+        scenario: &argus_core::Scenario,
+        plan: &argus_core::file::Plan,
+    ) -> Result<Vec<Vec<crate::mission::Task>>, crate::error::MissionError> {
+        crate::mission::missions(
+            scenario,
+            plan,
+            self.pads(),
+            self.altitude,
+            self.dwell_s,
+            self.environment.clearance_m(),
+        )
+    }
+
     /// The take-off pads: from the depot eastwards, as far apart as the environment's
     /// navigation error needs ([`Environment::pad_spacing_m`]).
     pub fn pads(&self) -> Pads {

@@ -9,7 +9,7 @@ use crate::drone::{advance, Moment, Phase, Truth};
 use crate::environment::Disturbances;
 use crate::error::MissionError;
 use crate::fleet::Fleet;
-use crate::mission::{homeward, missions, Task};
+use crate::mission::{homeward, Task};
 use crate::options::SimOptions;
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
 use crate::setpoint::separate;
@@ -48,14 +48,7 @@ pub fn simulate_with_progress(
     o: &SimOptions,
     progress: impl FnMut(Progress),
 ) -> Result<SimReport, MissionError> {
-    let tasks = missions(
-        scenario,
-        plan,
-        o.pads(),
-        o.altitude,
-        o.dwell_s,
-        o.environment.clearance_m(),
-    )?;
+    let tasks = o.missions(scenario, plan)?;
     run(scenario, tasks, Mode::Routes(plan), o, progress)
 }
 

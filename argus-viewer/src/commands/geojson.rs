@@ -1,6 +1,7 @@
 //! `argus import` (a GeoJSON site drawn in a GIS tool → a scenario) and `argus export-geojson`
 //! (a plan → GeoJSON, to see it on a map).
 
+use super::parse::parse_origin;
 use super::{write_file, write_or_print};
 use crate::{CliError, Output};
 use argus_core::file::{
@@ -40,29 +41,6 @@ pub struct ImportArgs {
     /// Write the scenario here instead of standard output.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
-}
-
-fn parse_origin(s: &str) -> Result<Geodetic, String> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|x| {
-            x.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("\"{x}\" is not a number"))
-        })
-        .collect::<Result<_, _>>()?;
-    match v[..] {
-        [lat, lon, alt] if lat.abs() <= 90.0 && lon.abs() <= 180.0 && alt.is_finite() => {
-            Ok(Geodetic {
-                lat_deg: lat,
-                lon_deg: lon,
-                alt_m: alt,
-            })
-        }
-        _ => Err(format!(
-            "\"{s}\": expected LAT,LON,ALT with the latitude in [-90, 90] and the longitude in [-180, 180]"
-        )),
-    }
 }
 
 /// `argus import`: the scenario of a GeoJSON site, checked by every rule of scenario files.

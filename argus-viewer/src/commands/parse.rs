@@ -1,17 +1,22 @@
 //! Value parsers of flags whose syntax is the command line's own (lists, `ID@T`); names
 //! parse with their types' `FromStr`.
 
+use argus_core::geo::Geodetic;
 use argus_core::model::Altitudes;
 
-pub(crate) fn parse_wind(s: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = s
-        .split(',')
+/// The numbers of `s` between `separator`s.
+fn numbers(s: &str, separator: char) -> Result<Vec<f64>, String> {
+    s.split(separator)
         .map(|x| {
             x.trim()
                 .parse::<f64>()
                 .map_err(|_| format!("\"{x}\" is not a number"))
         })
-        .collect::<Result<_, _>>()?;
+        .collect()
+}
+
+pub(crate) fn parse_wind(s: &str) -> Result<[f64; 3], String> {
+    let v = numbers(s, ',')?;
     match v[..] {
         [x, y] | [x, y, _] if !(x.is_finite() && y.is_finite()) => {
             Err("the wind must be finite".into())
@@ -40,14 +45,7 @@ pub(crate) fn parse_failure(s: &str) -> Result<(usize, f64), String> {
 }
 
 pub(crate) fn parse_altitudes(s: &str) -> Result<Altitudes, String> {
-    let parts: Vec<f64> = s
-        .split(':')
-        .map(|v| {
-            v.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("\"{v}\" is not a number"))
-        })
-        .collect::<Result<_, _>>()?;
+    let parts = numbers(s, ':')?;
     let (min, max, step) = match parts[..] {
         [h] => (h, h, 1.0),
         [min, max, step] => (min, max, step),
@@ -69,4 +67,20 @@ pub(crate) fn parse_altitudes(s: &str) -> Result<Altitudes, String> {
         step,
         preferred: None,
     })
+}
+
+/// `LAT,LON,ALT`: a WGS84 position (degrees, degrees, metres).
+pub(crate) fn parse_origin(s: &str) -> Result<Geodetic, String> {
+    match numbers(s, ',')?[..] {
+        [lat, lon, alt] if lat.abs() <= 90.0 && lon.abs() <= 180.0 && alt.is_finite() => {
+            Ok(Geodetic {
+                lat_deg: lat,
+                lon_deg: lon,
+                alt_m: alt,
+            })
+        }
+        _ => Err(format!(
+            "\"{s}\": expected LAT,LON,ALT with the latitude in [-90, 90] and the longitude in [-180, 180]"
+        )),
+    }
 }
