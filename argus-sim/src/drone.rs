@@ -12,6 +12,27 @@ use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::DVec3;
 
+/// A drone has arrived at a point when it is this close to it, m (and slower than
+/// [`STILL_MPS`]).
+const ARRIVED_M: f64 = 0.05;
+
+/// A drone is still when slower than this, m/s.
+const STILL_MPS: f64 = 0.1;
+
+/// A drone is turned to a camera's heading when within this of it, degrees.
+const ALIGNED_DEG: f64 = 1.0;
+
+/// A watching drone has arrived at its configuration when this close to where the watch
+/// wants it, m, and turned to within [`WATCH_ALIGNED_DEG`].
+const WATCH_ARRIVED_M: f64 = 0.25;
+
+/// See [`WATCH_ARRIVED_M`], degrees.
+const WATCH_ALIGNED_DEG: f64 = 2.0;
+
+/// A landing drone is down when this close to the ground, m (and vertically slower than
+/// [`STILL_MPS`]).
+const TOUCHDOWN_M: f64 = 0.05;
+
 /// What a drone is doing now.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Phase {
@@ -160,8 +181,8 @@ pub(crate) fn advance(
                             };
                             return;
                         }
-                        let settled =
-                            state.position.distance(goal) < 0.05 && state.velocity.length() < 0.1;
+                        let settled = state.position.distance(goal) < ARRIVED_M
+                            && state.velocity.length() < STILL_MPS;
                         if !settled {
                             return;
                         }
@@ -177,9 +198,10 @@ pub(crate) fn advance(
                         let turn = normalize_signed(yaw - sp.yaw);
                         sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
                         *tilt = *want;
-                        let aligned = normalize_signed(yaw_now - yaw).abs() < 1f64.to_radians()
-                            && state.position.distance(sp.position) < 0.05
-                            && state.velocity.length() < 0.1;
+                        let aligned = normalize_signed(yaw_now - yaw).abs()
+                            < ALIGNED_DEG.to_radians()
+                            && state.position.distance(sp.position) < ARRIVED_M
+                            && state.velocity.length() < STILL_MPS;
                         if leg == 0 {
                             if !aligned {
                                 return;
@@ -243,8 +265,9 @@ pub(crate) fn advance(
                         sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
                         *tilt = w.tilt;
                         if leg == 0
-                            && normalize_signed(yaw_now - yaw).abs() < 2f64.to_radians()
-                            && state.position.distance(want) < 0.25
+                            && normalize_signed(yaw_now - yaw).abs()
+                                < WATCH_ALIGNED_DEG.to_radians()
+                            && state.position.distance(want) < WATCH_ARRIVED_M
                         {
                             event(
                                 report,
@@ -265,7 +288,9 @@ pub(crate) fn advance(
                         // Touch-down is sensed (the ground stops the descent), not estimated:
                         // the motors stop however far the estimate has drifted, and however the
                         // wind slides the drone along the ground.
-                        if actual.position.z < ground.z + 0.05 && actual.velocity.z.abs() < 0.1 {
+                        if actual.position.z < ground.z + TOUCHDOWN_M
+                            && actual.velocity.z.abs() < STILL_MPS
+                        {
                             event(report, EventKind::Land, format!("d{} lands", k + 1));
                             *phase = Phase::Done;
                             return;
