@@ -32,6 +32,27 @@ pub const LATITUDE_ITERATIONS: usize = 6;
 /// First eccentricity squared, `f (2 − f)`.
 const E2: f64 = WGS84_F * (2.0 - WGS84_F);
 
+/// The compass bearing (degrees clockwise from north, in [0, 360)) of a heading in degrees
+/// counter-clockwise from east (+x), as MAVLink's yaw and maps want it.
+///
+/// ```
+/// use argus_core::geo::compass_deg;
+/// assert_eq!(compass_deg(0.0), 90.0); // east
+/// assert_eq!(compass_deg(90.0), 0.0); // north
+/// assert_eq!(compass_deg(-90.0), 180.0); // south
+/// assert_eq!(compass_deg(180.0), 270.0); // west
+/// assert_eq!(compass_deg(90.0 + 1e-15), 0.0); // never 360
+/// ```
+pub fn compass_deg(heading_deg: f64) -> f64 {
+    let bearing = (90.0 - heading_deg).rem_euclid(360.0);
+    // A bearing a rounding short of a full turn is north.
+    if bearing >= 360.0 {
+        0.0
+    } else {
+        bearing
+    }
+}
+
 /// A WGS84 position: latitude and longitude in degrees, altitude in metres (a scenario's
 /// `origin`: where its frame's (0, 0, 0) is, `alt_m` the altitude of its z = 0 above mean sea
 /// level).

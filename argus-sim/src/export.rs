@@ -25,7 +25,7 @@ use crate::error::MissionError;
 use crate::mission::Task;
 use crate::options::SimOptions;
 use argus_core::file::Plan;
-use argus_core::geo::{EnuFrame, Geodetic};
+use argus_core::geo::{compass_deg, EnuFrame, Geodetic};
 use argus_core::names::UnknownName;
 use argus_core::Scenario;
 use glam::DVec3;
@@ -276,9 +276,12 @@ impl Writer<'_> {
     fn items(&self, tasks: &[Task]) -> Vec<MissionItem> {
         let mut items = Vec::new();
         let mut took_off = false;
+        // Where the last transit ended: a shot is taken there.
+        let mut at = self.home;
         for (i, task) in tasks.iter().enumerate() {
             match task {
                 Task::Fly(points) => {
+                    at = *points.last().expect("a path ends at its goal");
                     let mut points = points.as_slice();
                     if !took_off {
                         // The first point is straight above the pad: the take-off altitude.
@@ -308,10 +311,6 @@ impl Writer<'_> {
                 Task::Capture {
                     yaw, tilt, dwell_s, ..
                 } => {
-                    let Some(Task::Fly(points)) = tasks.get(i.wrapping_sub(1)) else {
-                        continue;
-                    };
-                    let at = *points.last().expect("a path ends at its camera");
                     self.shot(
                         &mut items,
                         at,
@@ -339,7 +338,7 @@ impl Writer<'_> {
         pitch_deg: f64,
         dwell_s: f64,
     ) {
-        let yaw = mavlink_yaw(heading_deg);
+        let yaw = compass_deg(heading_deg);
         let capture = MissionItem::action(
             command::IMAGE_START_CAPTURE,
             [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
@@ -382,25 +381,6 @@ impl Writer<'_> {
                 ));
             }
         }
-    }
-}
-
-/// MAVLink's yaw (degrees clockwise from north, in [0, 360)) of a heading counter-clockwise
-/// from east.
-///
-/// ```
-/// use argus_sim::export::mavlink_yaw;
-/// assert_eq!(mavlink_yaw(0.0), 90.0); // east
-/// assert_eq!(mavlink_yaw(90.0), 0.0); // north
-/// assert_eq!(mavlink_yaw(-90.0), 180.0); // south
-/// assert_eq!(mavlink_yaw(180.0), 270.0); // west
-/// ```
-pub fn mavlink_yaw(heading_deg: f64) -> f64 {
-    let yaw = (90.0 - heading_deg).rem_euclid(360.0);
-    if yaw >= 360.0 {
-        0.0
-    } else {
-        yaw
     }
 }
 

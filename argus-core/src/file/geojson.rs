@@ -20,7 +20,7 @@ use super::{
     validate_scenario, CameraSpec, InputError, ObstacleSpec, Plan, Problem, ScenarioFile,
     TargetSpec, SCENARIO_FORMAT,
 };
-use crate::geo::{EnuFrame, Geodetic};
+use crate::geo::{compass_deg, EnuFrame, Geodetic};
 use crate::model::Scenario;
 use glam::{DVec2, DVec3};
 use serde_json::{json, Map, Value};
@@ -456,7 +456,7 @@ pub fn plan_to_geojson(
         let g = frame.to_geodetic(p);
         features.push(json!({"type": "Feature",
             "properties": {"role": "camera", "id": c.id, "heading_deg": c.heading_deg,
-                "yaw_deg": (90.0 - c.heading_deg).rem_euclid(360.0),
+                "yaw_deg": compass_deg(c.heading_deg),
                 "tilt_deg": c.tilt_deg.unwrap_or(0.0), "altitude_m": p.z, "covers": c.covers},
             "geometry": {"type": "Point", "coordinates": [g.lon_deg, g.lat_deg, g.alt_m]}}));
     }

@@ -2,7 +2,7 @@
 //! (a plan → GeoJSON, to see it on a map).
 
 use super::parse::parse_origin;
-use super::{write_file, write_or_print};
+use super::write_or_print;
 use crate::{CliError, Output};
 use argus_core::file::{
     import_geojson, plan_to_geojson, read_plan, read_scenario, to_json, CameraSpec, ImportOptions,
@@ -100,9 +100,6 @@ pub fn export_geojson(args: &ExportGeojsonArgs) -> Result<Output, CliError> {
     let text = plan_to_geojson(&scenario, &plan, altitude)
         .map_err(|e| CliError::input(format!("{}: {e}", args.plan.display())))?;
     let mut out = Output::default();
-    match &args.output {
-        Some(path) => write_file(path, &text)?,
-        None => out.stdout = text,
-    }
+    write_or_print(args.output.as_deref(), text, &mut out)?;
     Ok(out)
 }
