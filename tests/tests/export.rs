@@ -2,19 +2,14 @@
 //! say what is missing.
 
 mod common;
-use common::{argus, dataset, parts};
+use common::{argus, dataset, parts, plan_to};
 
 #[test]
 fn field_sitl_exports_one_mission_per_drone_for_both_firmwares() {
     let dir = tempfile::tempdir().unwrap();
     let plan = dir.path().join("field.plan.json");
     let scenario = dataset("field-sitl.json");
-    let (code, _, err) = parts(&argus([
-        "plan".as_ref(),
-        scenario.as_os_str(),
-        "-o".as_ref(),
-        plan.as_os_str(),
-    ]));
+    let (code, err) = plan_to(&scenario, &plan);
     assert_eq!(code, 0, "{err}");
     let routes: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
@@ -63,13 +58,8 @@ fn a_plan_without_origin_or_routes_is_refused_with_how_to_get_them() {
     let dir = tempfile::tempdir().unwrap();
     let plan = dir.path().join("p.json");
     let scenario = dataset("testbed-5.json");
-    let o = argus([
-        "plan".as_ref(),
-        scenario.as_os_str(),
-        "-o".as_ref(),
-        plan.as_os_str(),
-    ]);
-    assert_eq!(o.status.code(), Some(0));
+    let (code, err) = plan_to(&scenario, &plan);
+    assert_eq!(code, 0, "{err}");
     let out = dir.path().join("missions");
     let (code, _, err) = parts(&argus([
         "export".as_ref(),
@@ -92,13 +82,8 @@ fn a_plan_without_origin_or_routes_is_refused_with_how_to_get_them() {
     let site = dir.path().join("site.json");
     std::fs::write(&site, v.to_string()).unwrap();
     let unrouted = dir.path().join("unrouted.json");
-    let o = argus([
-        "plan".as_ref(),
-        site.as_os_str(),
-        "-o".as_ref(),
-        unrouted.as_os_str(),
-    ]);
-    assert_eq!(o.status.code(), Some(0));
+    let (code, err) = plan_to(&site, &unrouted);
+    assert_eq!(code, 0, "{err}");
     let (code, _, err) = parts(&argus([
         "export".as_ref(),
         site.as_os_str(),
@@ -133,13 +118,8 @@ fn a_geojson_site_round_trips_through_import_plan_and_export_geojson() {
     ]));
     assert_eq!(code, 0, "{err}");
     let plan = dir.path().join("site.plan.json");
-    let o = argus([
-        "plan".as_ref(),
-        scenario.as_os_str(),
-        "-o".as_ref(),
-        plan.as_os_str(),
-    ]);
-    assert_eq!(o.status.code(), Some(0));
+    let (code, err) = plan_to(&scenario, &plan);
+    assert_eq!(code, 0, "{err}");
     let map = dir.path().join("site.geojson");
     let (code, _, err) = parts(&argus([
         "export-geojson".as_ref(),

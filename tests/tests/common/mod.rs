@@ -47,3 +47,14 @@ pub fn verify(scenario: &Path, plan: &Path) -> (i32, String) {
     ]));
     (code, out + &err)
 }
+
+/// `argus plan SCENARIO -o PLAN`: the exit code and stderr.
+pub fn plan_to(scenario: &Path, plan: &Path) -> (i32, String) {
+    let (code, _, err) = parts(&argus([
+        "plan".as_ref(),
+        scenario.as_os_str(),
+        "-o".as_ref(),
+        plan.as_os_str(),
+    ]));
+    (code, err)
+}
