@@ -109,13 +109,23 @@ impl Verification {
             let _ = writeln!(out, "{} is in no drone's route", plan.cameras[c].id);
         }
         if !plan.routes.is_empty() {
-            let flying = plan.routes.iter().filter(|r| !r.cameras.is_empty()).count();
-            let makespan = plan.routes.iter().map(|r| r.time_s).fold(0.0, f64::max);
+            let drones = crate::file::by_drone(&plan.routes);
+            let flying = drones
+                .iter()
+                .filter(|d| d.iter().any(|r| !r.cameras.is_empty()))
+                .count();
+            let makespan = plan.routes.iter().map(|r| r.end_s()).fold(0.0, f64::max);
+            let sorties = plan.routes.iter().filter(|r| !r.cameras.is_empty()).count();
             let _ = writeln!(
                 out,
-                "routes: {} drones ({} flying), makespan {:.1} s",
-                plan.routes.len(),
+                "routes: {} drones ({} flying{}), makespan {:.1} s",
+                drones.len(),
                 flying,
+                if sorties > flying {
+                    format!(", {sorties} sorties")
+                } else {
+                    String::new()
+                },
                 makespan
             );
         }

@@ -129,7 +129,11 @@ impl Instance {
             objective: p.objective,
             min_stops: p.bounds.min_stops,
             max_stops: p.bounds.max_stops,
-            battery: p.fleet.battery_j,
+            // Every route that flies spends the take-off and landing too.
+            battery: p
+                .fleet
+                .battery_j
+                .map(|b| b - p.energy.hover_w * p.fleet.sortie_s),
             layers,
             neighbours,
         }

@@ -12,6 +12,8 @@
 //! * [`solve`]: farthest-first best insertion, then local search (2-opt, Or-opt, relocate,
 //!   swap, 2-opt*) over neighbour lists inside ruin-and-recreate large neighbourhood search;
 //!   deterministic for a seed.
+//! * [`solve_sorties`]: the same when one battery per drone is not enough — sorties from
+//!   the depot and back, each within the battery, with a battery swap between a drone's.
 //! * [`solve_exact`]: dynamic programming for at most 12 stops, to check the heuristic.
 //! * [`Tsplib`]: TSPLIB `.tsp` instances for benchmarks.
 //! * [`assign`]: the assignment problem (Hungarian algorithm), for handing configurations
@@ -43,6 +45,7 @@ mod route;
 mod search;
 mod solution;
 mod solve;
+mod sorties;
 mod tsplib;
 
 pub use assign::{assign, AssignError, COST_RESOLUTION};
@@ -52,4 +55,5 @@ pub use instance::Score;
 pub use problem::{EnergyModel, Fleet, Objective, Problem, Stop, StopBounds, UnknownObjective};
 pub use solution::{RouteReport, Solution, SolveError};
 pub use solve::{solve, SolveOptions};
+pub use sorties::{solve_sorties, Sortie, Sorties};
 pub use tsplib::{Distance, EdgeWeight, Tsplib, TsplibError};

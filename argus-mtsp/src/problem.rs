@@ -31,6 +31,10 @@ pub struct Fleet {
     pub yaw_rate: f64,
     /// Energy each drone may spend, joules; `None`: unlimited.
     pub battery_j: Option<f64>,
+    /// Time every route that visits a stop spends beyond its legs, hovering: taking off and
+    /// landing, seconds (default 0). Counted in each such route's time and energy, and so
+    /// against its battery.
+    pub sortie_s: f64,
 }
 
 impl Fleet {
@@ -41,11 +45,14 @@ impl Fleet {
             speed_mps: 1.0,
             yaw_rate: std::f64::consts::FRAC_PI_2,
             battery_j: None,
+            sortie_s: 0.0,
         }
     }
 }
 
-/// Energy use of a drone (paper Table 2, measured on an AR.Drone 2.0).
+/// Energy use of a drone (paper Table 2, measured on an AR.Drone 2.0). The default is the
+/// table as printed, whose 65.63 J/m are its 65.625 W of horizontal motion at 1 m/s; a fleet
+/// that cruises at another speed spends [`EnergyModel::cruising`]'s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnergyModel {
     /// Horizontal motion, joules per metre (65.63 J/m).
@@ -54,6 +61,26 @@ pub struct EnergyModel {
     pub rotate_w: f64,
     /// Hovering, watts (61.125 W).
     pub hover_w: f64,
+}
+
+/// Table 2's power of horizontal motion, W.
+const MOTION_W: f64 = 65.625;
+
+impl EnergyModel {
+    /// Table 2's figures for a drone that cruises at `speed_mps`: its 65.625 W of horizontal
+    /// motion spread over `speed_mps` metres a second.
+    ///
+    /// ```
+    /// let e = argus_mtsp::EnergyModel::cruising(3.0);
+    /// assert!((e.j_per_m - 21.875).abs() < 1e-12);
+    /// assert_eq!(e.hover_w, 61.125);
+    /// ```
+    pub fn cruising(speed_mps: f64) -> Self {
+        EnergyModel {
+            j_per_m: MOTION_W / speed_mps,
+            ..EnergyModel::default()
+        }
+    }
 }
 
 impl Default for EnergyModel {

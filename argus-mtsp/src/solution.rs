@@ -81,6 +81,10 @@ impl Solution {
                         dwell += phys.dwell_s[b];
                     }
                 }
+                if !r.is_empty() {
+                    t += problem.fleet.sortie_s;
+                    dwell += problem.fleet.sortie_s;
+                }
                 RouteReport {
                     stops: r.clone(),
                     arrivals_s: arrivals,
@@ -134,6 +138,12 @@ pub(crate) fn check(p: &Problem) -> Result<(), SolveError> {
             return bad(format!("battery: is {b} J, must be positive"));
         }
     }
+    if !(f.sortie_s.is_finite() && f.sortie_s >= 0.0) {
+        return bad(format!(
+            "sortie time: is {} s, must be finite and ≥ 0",
+            f.sortie_s
+        ));
+    }
     if p.cost.nodes() != p.stops.len() + 1 {
         return bad(format!(
             "the cost knows {} nodes, expected {} (depot and {} stops)",
@@ -173,12 +183,18 @@ pub(crate) fn check(p: &Problem) -> Result<(), SolveError> {
     Ok(())
 }
 
+/// The energy of a route to stop node `v` alone and back: the least any route with it needs.
+pub(crate) fn round_trip_j(p: &Problem, v: usize) -> f64 {
+    let e = p.energy;
+    e.j_per_m * 2.0 * p.cost.distance(0, v)
+        + e.hover_w * (p.stops[v - 1].dwell_s + p.fleet.sortie_s)
+}
+
 /// The error when stop node `v` fits in no drone's battery; `cheapest` is the least energy a
 /// route would have with it inserted.
 pub(crate) fn no_room(p: &Problem, v: usize, cheapest: f64) -> SolveError {
     let battery = p.fleet.battery_j.unwrap_or(f64::INFINITY);
-    let e = p.energy;
-    let round_trip = e.j_per_m * 2.0 * p.cost.distance(0, v) + e.hover_w * p.stops[v - 1].dwell_s;
+    let round_trip = round_trip_j(p, v);
     if round_trip > battery {
         SolveError::Infeasible(format!(
             "battery budget of {battery} J falls short: stop {} alone needs {round_trip:.1} J \

@@ -5,7 +5,7 @@ use crate::checker::Checker;
 use crate::controller::{Setpoint, State};
 use crate::mission::Task;
 use crate::options::SimOptions;
-use crate::report::{Capture, Event, EventKind, SimReport};
+use crate::report::{Capture, Event, EventKind, SimReport, SortieFlown};
 use crate::setpoint::{approach, LANDING_MPS};
 use argus_core::file::Plan;
 use argus_core::geometry::normalize_signed;
@@ -94,6 +94,17 @@ pub(crate) struct Moment<'a> {
     pub plan: &'a Plan,
     /// The scene now: targets where they are at `t`.
     pub now: &'a Scenario,
+    /// The energy the drone has spent so far, J.
+    pub energy_j: f64,
+}
+
+/// Whether a drone in `phase` with these `tasks` has its motors running: working on a task
+/// other than a battery swap.
+pub(crate) fn motors_on(phase: &Phase, tasks: &[Task]) -> bool {
+    match phase {
+        Phase::Task { i, .. } => !matches!(tasks.get(*i), Some(Task::Swap { .. })),
+        _ => false,
+    }
 }
 
 /// Move drone `m.k`'s mission on by one step: pick the setpoint, detect arrival, capture.
@@ -115,6 +126,7 @@ pub(crate) fn advance(
         o,
         plan,
         now,
+        energy_j,
     } = *m;
     let event = |report: &mut SimReport, kind: EventKind, text: String| {
         report.events.push(Event {
@@ -124,6 +136,15 @@ pub(crate) fn advance(
             text,
         })
     };
+    let take_off = |report: &mut SimReport, text: String| {
+        event(report, EventKind::Takeoff, text);
+        report.sorties.push(SortieFlown {
+            drone: k,
+            takeoff_s: t,
+            takeoff_energy_j: energy_j,
+            landed: None,
+        });
+    };
     loop {
         match *phase {
             Phase::Done | Phase::Failed => return,
@@ -132,7 +153,7 @@ pub(crate) fn advance(
                     *phase = Phase::Done;
                     return;
                 }
-                event(report, EventKind::Takeoff, format!("d{} takes off", k + 1));
+                take_off(report, format!("d{} takes off", k + 1));
                 *phase = Phase::Task {
                     i: 0,
                     since: t,
@@ -278,6 +299,17 @@ pub(crate) fn advance(
                         }
                         return;
                     }
+                    Task::Swap { s } => {
+                        // On the pad, motors off; then on with a fresh battery, from where the
+                        // drone stands.
+                        if t - since < *s {
+                            return;
+                        }
+                        sp.position = state.position;
+                        sp.velocity = DVec3::ZERO;
+                        take_off(report, format!("d{} takes off on a fresh battery", k + 1));
+                        *phase = next;
+                    }
                     Task::Land => {
                         let ground = o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
                         if leg == 0 {
@@ -292,7 +324,15 @@ pub(crate) fn advance(
                             && actual.velocity.z.abs() < STILL_MPS
                         {
                             event(report, EventKind::Land, format!("d{} lands", k + 1));
-                            *phase = Phase::Done;
+                            if let Some(s) = report.sorties.iter_mut().rev().find(|s| s.drone == k)
+                            {
+                                s.landed = Some((t, energy_j));
+                            }
+                            *phase = if i + 1 < tasks.len() {
+                                next
+                            } else {
+                                Phase::Done
+                            };
                             return;
                         }
                         if leg == 1 {

@@ -24,7 +24,7 @@ use crate::environment::Environment;
 use crate::error::MissionError;
 use crate::mission::Task;
 use crate::options::SimOptions;
-use argus_core::file::Plan;
+use argus_core::file::{by_drone, Plan};
 use argus_core::geo::{compass_deg, EnuFrame, Geodetic};
 use argus_core::names::UnknownName;
 use argus_core::Scenario;
@@ -148,6 +148,9 @@ impl MissionItem {
 pub struct Mission {
     /// The drone's name in the plan's routes (`d1`, …).
     pub drone: String,
+    /// The mission's name: the drone's when it flies one sortie, else the drone's and the
+    /// sortie's (`d1-s2`) ([`argus_core::file::route_names`]).
+    pub name: String,
     /// Its home: its take-off pad, WGS84 (`alt_m`: the origin's altitude plus the pad's z).
     pub home: Geodetic,
     /// The plan cameras it visits, in order.
@@ -185,8 +188,9 @@ pub enum ExportError {
     Mission(#[from] MissionError),
 }
 
-/// The missions of every routed drone of `plan` (routes that visit no camera are left out),
-/// for `firmware`.
+/// The missions of every routed drone of `plan`, one per sortie (routes that visit no camera
+/// are left out), for `firmware`. Each mission takes off from the drone's pad and returns to
+/// it: a sortie on one battery.
 ///
 /// ```
 /// use argus_sim::export::{missions, Firmware};
@@ -224,31 +228,33 @@ pub fn missions(
         _ => DEFAULT_ACCEPTANCE_M,
     };
     let fence = fence(scenario, plan, &tasks, &frame);
-    let out = plan
-        .routes
-        .iter()
-        .zip(&tasks)
-        .enumerate()
-        .filter(|(_, (route, _))| !route.cameras.is_empty())
-        .map(|(k, (route, tasks))| {
-            let home = pads.of(k);
-            let writer = Writer {
-                frame: &frame,
-                home,
-                radius,
-                yaw_rate_deg: fleet.yaw_rate.to_degrees(),
-                firmware,
-            };
-            Mission {
+    let mut out = Vec::new();
+    for (k, (routes, tasks)) in by_drone(&plan.routes).iter().zip(&tasks).enumerate() {
+        let home = pads.of(k);
+        let writer = Writer {
+            frame: &frame,
+            home,
+            radius,
+            yaw_rate_deg: fleet.yaw_rate.to_degrees(),
+            firmware,
+        };
+        // The drone's task list is its sorties, a battery swap between two.
+        let sorties = tasks.split(|t| matches!(t, Task::Swap { .. }));
+        for (route, tasks) in routes.iter().zip(sorties) {
+            if route.cameras.is_empty() {
+                continue;
+            }
+            out.push(Mission {
                 drone: route.drone.clone(),
+                name: route.name(routes.len()),
                 home: frame.to_geodetic(home),
                 cameras: route.cameras.clone(),
                 items: writer.items(tasks),
                 cruise_mps: fleet.speed_mps,
                 fence: fence.clone(),
-            }
-        })
-        .collect();
+            });
+        }
+    }
     Ok(out)
 }
 
@@ -319,7 +325,7 @@ impl Writer<'_> {
                         *dwell_s,
                     );
                 }
-                Task::Track(_) => {}
+                Task::Track(_) | Task::Swap { .. } => {}
                 Task::Land => {
                     items.push(MissionItem::action(command::NAV_RETURN_TO_LAUNCH, [0.0; 7]))
                 }

@@ -85,6 +85,7 @@ impl Fleet<'_> {
                         cameras_in(&self.tasks[j][i..]),
                     ),
                 },
+                Phase::Done => (0, self.setpoints[j].position, Vec::new()),
                 _ => (0, self.setpoints[j].position, cameras_in(&self.tasks[j])),
             })
             .collect();
@@ -104,27 +105,52 @@ impl Fleet<'_> {
             plans[s].2.push(c);
             extra[s].push(c);
         }
+        // Where batteries are swapped, what a drone takes over is a sortie of its own, after
+        // its others: its current sortie was sized for its battery.
+        let sorties = plan.routes.iter().any(|r| r.sortie > 1);
         for (s, &j) in survivors.iter().enumerate() {
             if extra[s].is_empty() {
                 continue;
             }
-            let (keep, from, cameras) = &plans[s];
-            let tail = leg(j).tasks(*from, cameras)?;
-            match self.phase[j] {
-                Phase::Task { i, .. } => {
-                    self.tasks[j].truncate(*keep);
+            if sorties {
+                let tail = leg(j).tasks(o.pads().of(j), &extra[s])?;
+                let swap = Task::Swap { s: o.swap_s };
+                if matches!(self.phase[j], Phase::Task { .. }) {
+                    self.tasks[j].push(swap);
                     self.tasks[j].extend(tail);
-                    if *keep == i {
-                        self.phase[j] = Phase::Task {
-                            i,
+                } else {
+                    let landed = self.phase[j] == Phase::Done;
+                    self.tasks[j] = if landed { vec![swap] } else { Vec::new() };
+                    self.tasks[j].extend(tail);
+                    self.phase[j] = if landed {
+                        Phase::Task {
+                            i: 0,
                             since: t,
                             leg: 0,
-                        };
-                    }
+                        }
+                    } else {
+                        Phase::Ready
+                    };
                 }
-                _ => {
-                    self.tasks[j] = tail;
-                    self.phase[j] = Phase::Ready;
+            } else {
+                let (keep, from, cameras) = &plans[s];
+                let tail = leg(j).tasks(*from, cameras)?;
+                match self.phase[j] {
+                    Phase::Task { i, .. } => {
+                        self.tasks[j].truncate(*keep);
+                        self.tasks[j].extend(tail);
+                        if *keep == i {
+                            self.phase[j] = Phase::Task {
+                                i,
+                                since: t,
+                                leg: 0,
+                            };
+                        }
+                    }
+                    _ => {
+                        self.tasks[j] = tail;
+                        self.phase[j] = Phase::Ready;
+                    }
                 }
             }
             report.events.push(Event {

@@ -67,7 +67,9 @@ pub use controller::Gains;
 pub use environment::Environment;
 pub use error::MissionError;
 pub use options::SimOptions;
-pub use report::{Capture, CoverageSample, Event, EventKind, Progress, Replan, Sample, SimReport};
+pub use report::{
+    Capture, CoverageSample, Event, EventKind, Progress, Replan, Sample, SimReport, SortieFlown,
+};
 pub use route::{route, RouteError, Routing};
 pub use simulate::{simulate, simulate_with_progress, surveil};
 pub use surveil::Surveillance;

@@ -5,7 +5,7 @@
 pub use crate::error::MissionError;
 use crate::path::{inside, path_within};
 use crate::watch::Watch;
-use argus_core::file::{Plan, Route};
+use argus_core::file::{by_drone, Plan, Route};
 use argus_core::geometry::point_segment_distance;
 use argus_core::Scenario;
 use glam::DVec3;
@@ -36,6 +36,12 @@ pub enum Task {
     Track(Box<Watch>),
     /// Descend to the pad and switch the motors off.
     Land,
+    /// Stay on the pad, motors off, while the battery is swapped (`s` seconds); the next
+    /// task takes off on the fresh battery.
+    Swap {
+        /// How long the swap takes, s.
+        s: f64,
+    },
 }
 
 /// Where the drones take off and land: drone k's pad is `k · spacing_m` east of the depot.
@@ -118,13 +124,16 @@ impl Pads {
     }
 }
 
-/// The tasks of every drone of `plan.routes`, in order. Cameras of 2D plans fly at `altitude`.
+/// The tasks of every drone of `plan.routes`, in order ([`by_drone`]): each sortie flown
+/// from the drone's pad and back, with a battery swap of `swap_s` between two sorties.
+/// Cameras of 2D plans fly at `altitude`.
 pub fn missions(
     scenario: &Scenario,
     plan: &Plan,
     pads: Pads,
     altitude: f64,
     dwell_s: f64,
+    swap_s: f64,
     clearance_m: f64,
 ) -> Result<Vec<Vec<Task>>, MissionError> {
     if plan.routes.is_empty() {
@@ -132,11 +141,10 @@ pub fn missions(
     }
     let index = |id: &str| plan.cameras.iter().position(|c| c.id == id);
     let layers = layers(&plan.routes);
-    plan.routes
+    by_drone(&plan.routes)
         .iter()
         .enumerate()
-        .map(|(k, route)| {
-            let cameras: Vec<usize> = route.cameras.iter().filter_map(|id| index(id)).collect();
+        .map(|(k, sorties)| {
             let leg = Leg {
                 scenario,
                 plan,
@@ -146,41 +154,51 @@ pub fn missions(
                 dwell_s,
                 clearance_m,
             };
-            leg.tasks(pads.of(k), &cameras)
+            let mut tasks = Vec::new();
+            for (i, route) in sorties.iter().enumerate() {
+                if i > 0 {
+                    tasks.push(Task::Swap { s: swap_s });
+                }
+                let cameras: Vec<usize> = route.cameras.iter().filter_map(|id| index(id)).collect();
+                tasks.extend(leg.tasks(pads.of(k), &cameras)?);
+            }
+            Ok(tasks)
         })
         .collect()
 }
 
-/// Each drone's cruise layers for a fleet's `routes`, as `(rank, of)` for [`path`](crate::path::path): the drones
-/// that fly are ranked in order and share the layers among themselves only, so that drones
-/// left on their pads do not spread the flying ones' layers apart. A drone that did not fly
-/// at first and takes over later shares its rank's layers with a flying one (the separation
-/// of [`crate::setpoint`] keeps them apart if they meet).
+/// Each drone's cruise layers for a fleet's `routes` ([`by_drone`]), as `(rank, of)` for
+/// [`path`](crate::path::path): the drones that fly are ranked in order and share the layers
+/// among themselves only, so that drones left on their pads do not spread the flying ones'
+/// layers apart. A drone that did not fly at first and takes over later shares its rank's
+/// layers with a flying one (the separation of [`crate::setpoint`] keeps them apart if they
+/// meet).
 ///
 /// ```
 /// use argus_core::file::Route;
-/// let route = |cameras: &[&str]| Route { drone: String::new(),
-///     cameras: cameras.iter().map(|c| c.to_string()).collect(), arrivals_s: vec![],
-///     length_m: 0.0, time_s: 0.0, energy_j: 0.0 };
-/// let routes = [route(&["c1"]), route(&[]), route(&["c2"])];
+/// let route = |drone: &str, sortie, cameras: &[&str]| Route { drone: drone.into(), sortie,
+///     start_s: 0.0, cameras: cameras.iter().map(|c| c.to_string()).collect(),
+///     arrivals_s: vec![], length_m: 0.0, time_s: 0.0, energy_j: 0.0 };
+/// let routes = [route("d1", 1, &["c1"]), route("d2", 1, &[]), route("d3", 1, &["c2"]),
+///     route("d3", 2, &["c3"])];
 /// assert_eq!(argus_sim::mission::layers(&routes), vec![(0, 2), (1, 2), (1, 2)]);
 /// ```
 pub fn layers(routes: &[Route]) -> Vec<(usize, usize)> {
-    let flying = routes
+    let flies: Vec<bool> = by_drone(routes)
         .iter()
-        .filter(|r| !r.cameras.is_empty())
-        .count()
-        .max(1);
+        .map(|d| d.iter().any(|r| !r.cameras.is_empty()))
+        .collect();
+    let flying = flies.iter().filter(|&&f| f).count().max(1);
     let mut rank = 0;
-    routes
+    flies
         .iter()
         .enumerate()
-        .map(|(k, r)| {
-            if r.cameras.is_empty() {
-                (k % flying, flying)
-            } else {
+        .map(|(k, &f)| {
+            if f {
                 rank += 1;
                 (rank - 1, flying)
+            } else {
+                (k % flying, flying)
             }
         })
         .collect()

@@ -27,6 +27,8 @@ pub struct SimOptions {
     pub altitude: f64,
     /// Hold time at each camera before the shot, s.
     pub dwell_s: f64,
+    /// Time on the pad between two sorties of a drone, motors off (the battery swap), s.
+    pub swap_s: f64,
     /// Take-off point: drone k's pad is `k` [`Environment::pad_spacing_m`] east of it
     /// ([`SimOptions::pads`]).
     pub depot: DVec3,
@@ -55,6 +57,7 @@ impl Default for SimOptions {
             yaw_rate: std::f64::consts::FRAC_PI_2,
             altitude: 2.0,
             dwell_s: 1.0,
+            swap_s: 0.0,
             depot: DVec3::ZERO,
             failures: Vec::new(),
             coverage_hz: 2.0,
@@ -65,7 +68,7 @@ impl Default for SimOptions {
 }
 
 impl SimOptions {
-    /// Options to fly `fleet` (its speed, yaw rate, altitude, dwell, depot and vehicle) in
+    /// Options to fly `fleet` (its speed, yaw rate, altitude, dwell, swap, depot and vehicle) in
     /// `environment`, with [`Gains::windy`] where the wind blows; the rest at their defaults.
     ///
     /// ```
@@ -87,6 +90,7 @@ impl SimOptions {
             yaw_rate: fleet.yaw_rate,
             altitude: fleet.altitude,
             dwell_s: fleet.dwell_s,
+            swap_s: fleet.swap_s,
             depot: fleet.depot,
             vehicle: Vehicle::from_spec(&fleet.vehicle),
             ..SimOptions::default()
@@ -94,7 +98,7 @@ impl SimOptions {
     }
 
     /// Every drone's tasks for `plan`'s routes, flown with these options' pads, altitude,
-    /// dwell and the environment's clearance.
+    /// dwell, swap and the environment's clearance.
     pub(crate) fn missions(
         &self,
         scenario: &argus_core::Scenario,
@@ -106,6 +110,7 @@ impl SimOptions {
             self.pads(),
             self.altitude,
             self.dwell_s,
+            self.swap_s,
             self.environment.clearance_m(),
         )
     }

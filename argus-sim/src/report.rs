@@ -153,9 +153,37 @@ pub struct SimReport {
     pub targets: usize,
     /// Surveillance runs: every replan, in time order.
     pub replans: Vec<Replan>,
+    /// Every flight from a pad, in take-off order.
+    pub sorties: Vec<SortieFlown>,
+}
+
+/// One flight of a drone from its pad: when it took off and landed, and the energy meter then.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SortieFlown {
+    /// Drone index.
+    pub drone: usize,
+    /// Simulated take-off time, s.
+    pub takeoff_s: f64,
+    /// The drone's energy spent so far at take-off, J.
+    pub takeoff_energy_j: f64,
+    /// Simulated landing time and the energy spent so far then; `None` while airborne (or
+    /// when the run ended first).
+    pub landed: Option<(f64, f64)>,
+}
+
+impl SortieFlown {
+    /// The energy spent from take-off to landing, J; `None` if it has not landed.
+    pub fn energy_j(&self) -> Option<f64> {
+        self.landed.map(|(_, e)| e - self.takeoff_energy_j)
+    }
 }
 
 impl SimReport {
+    /// The sorties drone `k` flew, in order.
+    pub fn sorties_of(&self, k: usize) -> impl Iterator<Item = &SortieFlown> {
+        self.sorties.iter().filter(move |s| s.drone == k)
+    }
+
     /// Plan cameras (indices) at which some shot was taken.
     pub fn viewpoints_visited(&self) -> BTreeSet<usize> {
         self.captures.iter().map(|c| c.camera).collect()

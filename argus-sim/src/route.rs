@@ -27,10 +27,13 @@
 //! assert!(routing.makespan_s() > 0.0);
 //! ```
 
+use crate::setpoint::{BRAKE_MPS2, LANDING_MPS};
 use argus_core::file::{Plan, Route};
 use argus_core::model::Fleet;
 use argus_core::Scenario;
-use argus_mtsp::{solve, Matrix, Objective, Problem, SolveError, SolveOptions, Stop};
+use argus_mtsp::{
+    solve, solve_sorties, EnergyModel, Matrix, Objective, Problem, SolveError, SolveOptions, Stop,
+};
 use glam::DVec3;
 use std::fmt;
 
@@ -48,19 +51,28 @@ pub enum RouteError {
 /// A fleet's routes over a plan's cameras, with what they cost.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Routing {
-    /// One route per drone (`d1`, `d2`, …), some perhaps empty: what the plan file's `routes`
-    /// holds.
+    /// One route per sortie, drone by drone (`d1`, `d2`, …), some perhaps empty: what the
+    /// plan file's `routes` holds. A drone flies more than one sortie only when one battery
+    /// cannot hold its work.
     pub routes: Vec<Route>,
     /// The objective the routes minimise.
     pub objective: Objective,
     /// Where the drones take off and land.
     pub depot: DVec3,
+    /// When the routes fly in more sorties than drones: the makespan the same fleet would
+    /// have with unlimited batteries, seconds, to set the cost of the swaps against.
+    pub unlimited_makespan_s: Option<f64>,
 }
 
 impl Routing {
-    /// The longest route's time, seconds.
+    /// When the last drone lands for the last time, seconds after take-off.
     pub fn makespan_s(&self) -> f64 {
-        self.routes.iter().map(|r| r.time_s).fold(0.0, f64::max)
+        self.routes.iter().map(Route::end_s).fold(0.0, f64::max)
+    }
+
+    /// The number of sorties that visit a camera: the batteries used.
+    pub fn sorties(&self) -> usize {
+        self.routes.iter().filter(|r| !r.cameras.is_empty()).count()
     }
 
     /// The routes' total length, metres.
@@ -75,7 +87,10 @@ impl Routing {
 
     /// How many drones have a camera to visit.
     pub fn flying(&self) -> usize {
-        self.routes.iter().filter(|r| !r.cameras.is_empty()).count()
+        argus_core::file::by_drone(&self.routes)
+            .iter()
+            .filter(|d| d.iter().any(|r| !r.cameras.is_empty()))
+            .count()
     }
 }
 
@@ -85,7 +100,7 @@ impl fmt::Display for Routing {
         writeln!(
             f,
             "fleet: {} drones ({} flying), {}: makespan {:.1} s, {:.1} m in all, {:.0} J; depot ({}, {}, {})",
-            self.routes.len(),
+            argus_core::file::by_drone(&self.routes).len(),
             self.flying(),
             self.objective.name(),
             self.makespan_s(),
@@ -94,8 +109,48 @@ impl fmt::Display for Routing {
             self.depot.x,
             self.depot.y,
             self.depot.z
-        )
+        )?;
+        if let Some(unlimited) = self.unlimited_makespan_s {
+            writeln!(
+                f,
+                "sorties: {} on one battery each; makespan {:.1} s against {:.1} s with unlimited batteries ({:+.1} %)",
+                self.sorties(),
+                self.makespan_s(),
+                unlimited,
+                100.0 * (self.makespan_s() / unlimited.max(1e-9) - 1.0)
+            )?;
+        }
+        Ok(())
     }
+}
+
+/// How long a simulated drone takes to settle at a camera once its setpoint has stopped
+/// there (within 5 cm, slower than 0.1 m/s, turned to within 1°), s. Measured: 1.4 to 1.6 s
+/// at 1 to 4 m/s; `argus-sim/tests/sorties.rs` checks the routes' times against the flights.
+pub const SETTLE_S: f64 = 1.5;
+
+/// What a stop costs a simulated drone beyond its leg at cruise speed and its turn, s:
+/// braking to a stop at [`BRAKE_MPS2`] loses `speed / (2 · BRAKE_MPS2)`, then it settles
+/// ([`SETTLE_S`]).
+///
+/// ```
+/// assert_eq!(argus_sim::route::stop_overhead_s(2.0), 0.5 + argus_sim::route::SETTLE_S);
+/// ```
+pub fn stop_overhead_s(speed_mps: f64) -> f64 {
+    speed_mps / (2.0 * BRAKE_MPS2) + SETTLE_S
+}
+
+/// What taking off and landing cost a simulated drone beyond the legs at cruise speed, s: the
+/// climb stops above the pad before the first leg (braking), and the last `altitude` metres
+/// down are flown at [`LANDING_MPS`].
+///
+/// ```
+/// // 4 m/s, 3 m: 1 s braking, 6 s descending instead of 0.75 s.
+/// assert_eq!(argus_sim::route::sortie_overhead_s(4.0, 3.0), 1.0 + 6.0 - 0.75);
+/// ```
+pub fn sortie_overhead_s(speed_mps: f64, altitude: f64) -> f64 {
+    let altitude = altitude.max(1.0);
+    speed_mps / (2.0 * BRAKE_MPS2) + (altitude / LANDING_MPS - altitude / speed_mps).max(0.0)
 }
 
 /// The search budget of [`route`]: iterations and no time limit, so that the same plan, fleet
@@ -112,7 +167,12 @@ pub fn routing_options(seed: u64) -> SolveOptions {
 
 /// Route `fleet` over `plan`'s cameras (each visited once, by one drone, at the fleet's
 /// altitude, holding `dwell_s` and turning to the camera's heading), with the search budget of
-/// [`routing_options`]`(seed)`.
+/// [`routing_options`]`(seed)`. Times and energies are what the simulated drones spend: Table 2's
+/// figures at the fleet's speed ([`EnergyModel::cruising`]), and each stop's braking and
+/// settling ([`stop_overhead_s`]) and each sortie's take-off and landing
+/// ([`sortie_overhead_s`]) as hovering. When one battery per drone (less the reserve) cannot hold the
+/// work, the drones fly sorties, each within a battery, `fleet.swap_s` apart
+/// ([`argus_mtsp::solve_sorties`]).
 pub fn route(
     scenario: &Scenario,
     plan: &Plan,
@@ -131,7 +191,7 @@ pub fn route(
         .cameras
         .iter()
         .map(|c| Stop {
-            dwell_s: fleet.dwell_s,
+            dwell_s: fleet.dwell_s + stop_overhead_s(fleet.speed_mps),
             heading: Some(c.heading_deg.to_radians()),
         })
         .collect();
@@ -141,36 +201,54 @@ pub fn route(
             drones: fleet.drones,
             speed_mps: fleet.speed_mps,
             yaw_rate: fleet.yaw_rate,
-            battery_j: fleet.battery_j,
+            battery_j: fleet.usable_battery_j(),
+            sortie_s: sortie_overhead_s(fleet.speed_mps, fleet.altitude),
         },
         objective,
         bounds: Default::default(),
-        energy: Default::default(),
+        energy: EnergyModel::cruising(fleet.speed_mps),
         cost: Box::new(Matrix::from_fn(points.len(), |a, b| {
             crate::path::flight_length(scenario, points[a], points[b])
         })),
     };
-    let solution = solve(&problem, &routing_options(seed))?;
-    let routes = solution
-        .reports
+    let options = routing_options(seed);
+    let solution = solve_sorties(&problem, fleet.swap_s, &options)?;
+    let routes: Vec<Route> = solution
+        .sorties
         .iter()
-        .enumerate()
-        .map(|(k, r)| Route {
-            drone: format!("d{}", k + 1),
-            cameras: r
+        .map(|s| Route {
+            drone: format!("d{}", s.drone + 1),
+            sortie: s.index + 1,
+            start_s: s.start_s,
+            cameras: s
+                .route
                 .stops
                 .iter()
-                .map(|&s| plan.cameras[s].id.clone())
+                .map(|&c| plan.cameras[c].id.clone())
                 .collect(),
-            arrivals_s: r.arrivals_s.clone(),
-            length_m: r.length_m,
-            time_s: r.time_s,
-            energy_j: r.energy_j,
+            arrivals_s: s.route.arrivals_s.clone(),
+            length_m: s.route.length_m,
+            time_s: s.route.time_s,
+            energy_j: s.route.energy_j,
         })
         .collect();
+    let unlimited_makespan_s = if routes.len() > fleet.drones {
+        let unlimited = Problem {
+            fleet: argus_mtsp::Fleet {
+                battery_j: None,
+                ..problem.fleet
+            },
+            objective: Objective::MinMax,
+            ..problem
+        };
+        Some(solve(&unlimited, &options)?.value)
+    } else {
+        None
+    };
     Ok(Routing {
         routes,
         objective,
         depot: fleet.depot,
+        unlimited_makespan_s,
     })
 }

@@ -5,7 +5,7 @@
 
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
-use crate::drone::{advance, Moment, Phase, Truth};
+use crate::drone::{advance, motors_on, Moment, Phase, Truth};
 use crate::environment::Disturbances;
 use crate::error::MissionError;
 use crate::fleet::Fleet;
@@ -357,6 +357,7 @@ impl<'a> Run<'a> {
                 o: self.o,
                 plan,
                 now: &self.now,
+                energy_j: self.energy[k],
             };
             advance(
                 &self.tasks[k],
@@ -386,7 +387,8 @@ impl<'a> Run<'a> {
         let flying: Vec<bool> = self
             .phase
             .iter()
-            .map(|p| matches!(p, Phase::Task { .. }))
+            .zip(&self.tasks)
+            .map(|(p, tasks)| motors_on(p, tasks))
             .collect();
         if o.separation {
             let motion: Vec<Option<(DVec3, DVec3)>> = states
@@ -423,6 +425,8 @@ impl<'a> Run<'a> {
                 }
                 control(v, &o.gains, &state, &sp)
             } else {
+                // On the ground the integral action starts afresh for the next take-off.
+                self.integral[k] = DVec3::ZERO;
                 [0.0; 4]
             };
             self.thrusts[k] = v.motor_step(self.thrusts[k], command, dt);

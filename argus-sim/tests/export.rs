@@ -1,7 +1,8 @@
 //! Exported missions read back: every camera's waypoint, converted back to the local frame, is
 //! where the plan puts the camera (within 5 cm), its yaw the plan's heading turned to
 //! clockwise-from-north (within 0.01°), in the order of the route; for both firmwares and both
-//! formats, on a 2D and a 3D scenario. The files are also written under
+//! formats, on a 2D and a 3D scenario, and one mission per sortie for a drone that needs
+//! several batteries. The files are also written under
 //! `target/tmp/missions/` for CI's checks with MAVSDK's and pymavlink's own loaders.
 
 use argus_core::file::{read_scenario, Plan};
@@ -125,7 +126,7 @@ fn check(s: &Scenario, plan: &Plan, mission: &Mission, firmware: Firmware, forma
         Firmware::Px4 => "px4",
         Firmware::ArduPilot => "ardupilot",
     };
-    let file = dir.join(format!("{}-{fw}-{}.{format}", s.name, mission.drone));
+    let file = dir.join(format!("{}-{fw}-{}.{format}", s.name, mission.name));
     std::fs::write(&file, &text).unwrap();
     // What CI's check with MAVSDK and pymavlink (.ci/check_missions.py) expects of the file.
     let altitude = s.fleet.as_ref().unwrap().altitude;
@@ -200,6 +201,27 @@ fn exported_missions_put_every_camera_where_the_plan_does() {
                 for format in ["plan", "waypoints"] {
                     check(&s, &plan, m, firmware, format);
                 }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_drone_that_flies_sorties_gets_one_mission_per_sortie() {
+    // datasets/field-sorties.json: one drone, three batteries.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../datasets/field-sorties.json");
+    let s = read_scenario(&path).unwrap();
+    let plan = routed(&s);
+    assert_eq!(plan.routes.len(), 3);
+    for firmware in [Firmware::Px4, Firmware::ArduPilot] {
+        let missions = missions(&s, &plan, firmware).unwrap();
+        let names: Vec<&str> = missions.iter().map(|m| m.name.as_str()).collect();
+        assert_eq!(names, ["d1-s1", "d1-s2", "d1-s3"]);
+        for (m, route) in missions.iter().zip(&plan.routes) {
+            assert_eq!(m.cameras, route.cameras);
+            // Each takes off from the pad and returns to it.
+            for format in ["plan", "waypoints"] {
+                check(&s, &plan, m, firmware, format);
             }
         }
     }

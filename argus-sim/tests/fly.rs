@@ -17,6 +17,8 @@ fn with_routes(mut plan: Plan, k: usize) -> Plan {
     plan.routes = (0..k)
         .map(|d| Route {
             drone: format!("d{}", d + 1),
+            sortie: 1,
+            start_s: 0.0,
             cameras: plan
                 .cameras
                 .iter()

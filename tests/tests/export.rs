@@ -54,6 +54,73 @@ fn field_sitl_exports_one_mission_per_drone_for_both_firmwares() {
 }
 
 #[test]
+fn field_sorties_plans_three_sorties_and_exports_one_mission_each() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("sorties.plan.json");
+    let scenario = dataset("field-sorties.json");
+    let (code, err) = plan_to(&scenario, &plan);
+    assert_eq!(code, 0, "{err}");
+    // The summary sets the sorties against unlimited batteries.
+    assert!(
+        err.contains("sorties: 3 on one battery each; makespan"),
+        "{err}"
+    );
+    assert!(err.contains("with unlimited batteries"), "{err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    let routes = v["routes"].as_array().unwrap();
+    assert_eq!(routes.len(), 3);
+    // The first sortie writes no sortie number or start; the others do.
+    assert!(routes[0].get("sortie").is_none() && routes[0].get("start_s").is_none());
+    assert_eq!(routes[2]["sortie"], 3);
+    assert!(routes[2]["start_s"].as_f64().unwrap() > 0.0);
+    let (code, out, err) = parts(&argus([
+        "verify".as_ref(),
+        scenario.as_os_str(),
+        plan.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.contains("routes: 1 drones (1 flying, 3 sorties)"),
+        "{out}"
+    );
+    let missions = dir.path().join("missions");
+    let (code, _, err) = parts(&argus([
+        "export".as_ref(),
+        scenario.as_os_str(),
+        plan.as_os_str(),
+        "-o".as_ref(),
+        missions.as_os_str(),
+    ]));
+    assert_eq!(code, 0, "{err}");
+    let mut files: Vec<String> = std::fs::read_dir(&missions)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files, ["d1-s1.plan", "d1-s2.plan", "d1-s3.plan"]);
+}
+
+#[test]
+fn a_bad_reserve_or_swap_is_refused_with_its_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dataset("field-sorties.json")).unwrap())
+            .unwrap();
+    v["fleet"]["reserve_fraction"] = 1.0.into();
+    v["fleet"]["swap_s"] = (-5.0).into();
+    let f = dir.path().join("bad.json");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let (code, _, err) = parts(&argus(["plan".as_ref(), f.as_os_str()]));
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("fleet.reserve_fraction: is 1, expected a value in [0, 1)"),
+        "{err}"
+    );
+    assert!(err.contains("fleet.swap_s"), "{err}");
+}
+
+#[test]
 fn a_plan_without_origin_or_routes_is_refused_with_how_to_get_them() {
     let dir = tempfile::tempdir().unwrap();
     let plan = dir.path().join("p.json");

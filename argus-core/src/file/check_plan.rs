@@ -59,7 +59,22 @@ pub fn check_plan(plan: &Plan, scenario: &Scenario) -> Result<(), Vec<Problem>> 
     }
     let cameras: HashSet<&str> = plan.cameras.iter().map(|c| c.id.as_str()).collect();
     let mut routed = HashSet::new();
+    let mut sorties = HashSet::new();
     for (i, r) in plan.routes.iter().enumerate() {
+        if r.sortie == 0 {
+            p.add(format!("routes[{i}].sortie"), "must be at least 1");
+        } else if !sorties.insert((r.drone.as_str(), r.sortie)) {
+            p.add(
+                format!("routes[{i}].sortie"),
+                format!("{} has sortie {} twice", r.drone, r.sortie),
+            );
+        }
+        if !(r.start_s.is_finite() && r.start_s >= 0.0) {
+            p.add(
+                format!("routes[{i}].start_s"),
+                format!("is {}, must be finite and ≥ 0", r.start_s),
+            );
+        }
         for (j, c) in r.cameras.iter().enumerate() {
             let path = format!("routes[{i}].cameras[{j}]");
             if !cameras.contains(c.as_str()) {

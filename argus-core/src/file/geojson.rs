@@ -469,7 +469,8 @@ pub fn plan_to_geojson(
             .collect();
         if stops.len() >= 2 {
             features.push(json!({"type": "Feature",
-                "properties": {"role": "route", "drone": r.drone, "cameras": r.cameras},
+                "properties": {"role": "route", "drone": r.drone, "sortie": r.sortie,
+                    "cameras": r.cameras},
                 "geometry": {"type": "LineString", "coordinates": stops}}));
         }
     }

@@ -21,7 +21,8 @@ pub use check_plan::check_plan;
 pub use error::{InputError, Problem};
 pub use geojson::{import_geojson, plan_to_geojson, ImportOptions, NoOrigin};
 pub use plan_file::{
-    Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable, PLAN_FORMAT,
+    by_drone, route_names, Plan, PlanTolerance, PlannedCamera, Position, Route, Stats, Uncoverable,
+    PLAN_FORMAT,
 };
 pub use scenario_file::{
     scenario_schema, AltitudesSpec, CameraSpec, EnvironmentSpec, FleetSpec, ObstacleSpec,

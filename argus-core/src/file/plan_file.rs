@@ -107,15 +107,24 @@ impl From<PlanTolerance> for PoseTolerance {
     }
 }
 
-/// One drone's route over the plan's cameras.
+/// One sortie of a drone over the plan's cameras: from the depot and back on one battery.
+/// A drone with one sortie has one route; a drone whose work needs several batteries has one
+/// route per sortie, numbered from 1, flown in that order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Route {
     /// `d1`, `d2`, …
     pub drone: String,
+    /// Which of the drone's sorties, from 1 (written only from 2 on).
+    #[serde(default = "first_sortie", skip_serializing_if = "is_first_sortie")]
+    pub sortie: usize,
+    /// When the sortie takes off, seconds after the drone's first take-off: its earlier
+    /// sorties and a battery swap after each (written only when not 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub start_s: f64,
     /// Camera ids in visiting order; empty for a drone that stays at the depot.
     pub cameras: Vec<String>,
-    /// Arrival time at each camera, seconds after take-off.
+    /// Arrival time at each camera, seconds after the sortie's take-off.
     pub arrivals_s: Vec<f64>,
     /// Distance flown, depot to depot, metres.
     pub length_m: f64,
@@ -123,6 +132,78 @@ pub struct Route {
     pub time_s: f64,
     /// Energy by the paper's Table 2 figures, joules.
     pub energy_j: f64,
+}
+
+fn first_sortie() -> usize {
+    1
+}
+
+fn is_first_sortie(s: &usize) -> bool {
+    *s == 1
+}
+
+impl Route {
+    /// When the sortie lands, seconds after the drone's first take-off.
+    pub fn end_s(&self) -> f64 {
+        self.start_s + self.time_s
+    }
+
+    /// The route's name when its drone flies `sorties` sorties: the drone's (`d1`) for one,
+    /// else the drone's and the sortie's (`d1-s2`). The mission files and the recording's
+    /// entities are named so.
+    pub fn name(&self, sorties: usize) -> String {
+        if sorties > 1 {
+            format!("{}-s{}", self.drone, self.sortie)
+        } else {
+            self.drone.clone()
+        }
+    }
+}
+
+/// The routes of each drone, in the order the drones first appear in `routes`, each drone's
+/// sorties in flying order.
+///
+/// ```
+/// use argus_core::file::{by_drone, Route};
+/// let route = |drone: &str, sortie| Route { drone: drone.into(), sortie, start_s: 0.0,
+///     cameras: vec![], arrivals_s: vec![], length_m: 0.0, time_s: 0.0, energy_j: 0.0 };
+/// let routes = [route("d1", 1), route("d2", 1), route("d1", 2)];
+/// let drones = by_drone(&routes);
+/// assert_eq!(drones.len(), 2);
+/// assert_eq!(drones[0].iter().map(|r| r.sortie).collect::<Vec<_>>(), [1, 2]);
+/// ```
+pub fn by_drone(routes: &[Route]) -> Vec<Vec<&Route>> {
+    let mut names: Vec<&str> = Vec::new();
+    let mut out: Vec<Vec<&Route>> = Vec::new();
+    for r in routes {
+        match names.iter().position(|n| *n == r.drone) {
+            Some(k) => out[k].push(r),
+            None => {
+                names.push(&r.drone);
+                out.push(vec![r]);
+            }
+        }
+    }
+    for d in &mut out {
+        d.sort_by_key(|r| r.sortie);
+    }
+    out
+}
+
+/// The name of each route ([`Route::name`]).
+///
+/// ```
+/// use argus_core::file::{route_names, Route};
+/// let route = |drone: &str, sortie| Route { drone: drone.into(), sortie, start_s: 0.0,
+///     cameras: vec![], arrivals_s: vec![], length_m: 0.0, time_s: 0.0, energy_j: 0.0 };
+/// let routes = [route("d1", 1), route("d2", 1), route("d2", 2)];
+/// assert_eq!(route_names(&routes), ["d1", "d2-s1", "d2-s2"]);
+/// ```
+pub fn route_names(routes: &[Route]) -> Vec<String> {
+    routes
+        .iter()
+        .map(|r| r.name(routes.iter().filter(|o| o.drone == r.drone).count()))
+        .collect()
 }
 
 /// One drone's configuration.

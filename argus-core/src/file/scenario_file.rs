@@ -157,9 +157,18 @@ pub struct FleetSpec {
     /// (total length) or `energy` (total energy, paper Table 2).
     #[serde(default = "default_objective")]
     pub objective: String,
-    /// Energy each drone may spend, joules (default unlimited).
+    /// Energy of one battery, joules (default unlimited). When the work needs more, it is
+    /// flown in sorties from the depot, a fresh battery for each.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub battery_j: Option<f64>,
+    /// Share of each battery kept in reserve, never planned to be spent, in [0, 1) (default
+    /// 0: the whole of `battery_j` may be spent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reserve_fraction: Option<f64>,
+    /// Time on the ground between two sorties of a drone, swapping the battery, seconds
+    /// (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub swap_s: Option<f64>,
     /// The simulated quadrotor, field by field over AR.Drone-2.0-like defaults
     /// (`argus simulate`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -246,6 +255,8 @@ impl FleetSpec {
             dwell_s: 0.0,
             objective: default_objective(),
             battery_j: None,
+            reserve_fraction: None,
+            swap_s: None,
             vehicle: None,
             environment: None,
         }

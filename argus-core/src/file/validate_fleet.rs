@@ -73,6 +73,13 @@ pub(super) fn validate_fleet(f: &FleetSpec, p: &mut Problems) -> Option<Fleet> {
         );
     }
     p.positive_if_given("fleet.battery_j", f.battery_j);
+    if let Some(x) = f.reserve_fraction {
+        let path = "fleet.reserve_fraction";
+        if p.finite(path, x) && !(0.0..1.0).contains(&x) {
+            p.add(path, format!("is {x}, expected a value in [0, 1)"));
+        }
+    }
+    p.non_negative_if_given("fleet.swap_s", f.swap_s);
     if let Some(v) = &f.vehicle {
         let fields = [
             ("mass_kg", v.mass_kg),
@@ -135,6 +142,8 @@ pub(super) fn validate_fleet(f: &FleetSpec, p: &mut Problems) -> Option<Fleet> {
         dwell_s: f.dwell_s,
         objective: f.objective.clone(),
         battery_j: f.battery_j,
+        reserve_fraction: f.reserve_fraction.unwrap_or(0.0),
+        swap_s: f.swap_s.unwrap_or(0.0),
         vehicle: f.vehicle.clone().unwrap_or_default(),
         environment: f.environment.clone(),
     })

@@ -89,8 +89,12 @@ pub struct Fleet {
     pub dwell_s: f64,
     /// `min-max`, `min-sum` or `energy`.
     pub objective: String,
-    /// Energy each drone may spend, joules.
+    /// Energy of one battery, joules; `None`: unlimited.
     pub battery_j: Option<f64>,
+    /// Share of each battery kept in reserve, in [0, 1).
+    pub reserve_fraction: f64,
+    /// Time on the ground between two sorties of a drone (the battery swap), seconds.
+    pub swap_s: f64,
     /// Overrides of the simulated quadrotor's parameters, validated (all positive).
     pub vehicle: crate::file::VehicleSpec,
     /// The simulated flight's navigation error and wind, validated; `None`: a perfect estimate
@@ -112,9 +116,25 @@ impl Fleet {
             dwell_s: spec.dwell_s,
             objective: spec.objective,
             battery_j: spec.battery_j,
+            reserve_fraction: 0.0,
+            swap_s: 0.0,
             vehicle: crate::file::VehicleSpec::default(),
             environment: None,
         }
+    }
+
+    /// The energy a sortie may plan to spend: one battery less its reserve; `None`:
+    /// unlimited.
+    ///
+    /// ```
+    /// let mut fleet = argus_core::model::Fleet::with_drones(2);
+    /// assert_eq!(fleet.usable_battery_j(), None);
+    /// fleet.battery_j = Some(20_000.0);
+    /// fleet.reserve_fraction = 0.25;
+    /// assert_eq!(fleet.usable_battery_j(), Some(15_000.0));
+    /// ```
+    pub fn usable_battery_j(&self) -> Option<f64> {
+        self.battery_j.map(|b| b * (1.0 - self.reserve_fraction))
     }
 }
 

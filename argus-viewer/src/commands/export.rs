@@ -29,7 +29,8 @@ pub struct ExportArgs {
     /// Autopilot the missions are written for: px4 or ardupilot.
     #[arg(long, default_value = "px4")]
     pub firmware: Firmware,
-    /// Directory for the files, one per drone that flies: d1.plan, … (d1.waypoints, … for wpl).
+    /// Directory for the files, one per drone that flies: d1.plan, … (d1.waypoints, … for wpl);
+    /// a drone that flies several sorties has one per sortie: d1-s1.plan, d1-s2.plan, …
     #[arg(short, long, value_name = "DIR")]
     pub output: PathBuf,
 }
@@ -48,7 +49,7 @@ pub fn export(args: &ExportArgs) -> Result<Output, CliError> {
             Format::QgcPlan => (qgc_plan(m, args.firmware), "plan"),
             Format::Wpl => (wpl(m), "waypoints"),
         };
-        let path = args.output.join(format!("{}.{extension}", m.drone));
+        let path = args.output.join(format!("{}.{extension}", m.name));
         write_file(&path, &text)?;
         out.stderr.push_str(&format!(
             "wrote {}: {} items, {} cameras\n",

@@ -57,16 +57,16 @@ impl RecordArgs {
 }
 
 /// Route `fleet` over `plan`'s cameras ([`argus_sim::route()`]) and store the routes in the
-/// plan. Returns the one-line summary.
+/// plan.
 fn route_plan(
     scenario: &Scenario,
     plan: &mut Plan,
     fleet: &Fleet,
     seed: u64,
-) -> Result<String, CliError> {
+) -> Result<argus_sim::Routing, CliError> {
     let routing = argus_sim::route(scenario, plan, fleet, seed).map_err(CliError::input)?;
     plan.routes = routing.routes.clone();
-    Ok(routing.to_string())
+    Ok(routing)
 }
 
 /// Record `scenario` and `plan` (verified with [`verify_any`]), then what `extra` logs; the

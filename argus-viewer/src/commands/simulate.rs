@@ -27,9 +27,9 @@ pub struct SimulateArgs {
     /// scenario's, else 3].
     #[arg(long, value_name = "K")]
     pub drones: Option<usize>,
-    /// Routes: stop after this much simulated time [default: 3600]. Moving targets: watch
-    /// this long, then fly home [default: until the last target stops, at most 600];
-    /// seconds.
+    /// Routes: stop after this much simulated time [default: 3600, or twice the routes'
+    /// makespan when that is longer]. Moving targets: watch this long, then fly home
+    /// [default: until the last target stops, at most 600]; seconds.
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
     /// Moving targets: replan every S seconds on where the targets are [default: 5].
@@ -226,7 +226,9 @@ fn fly_routes(
     let routing = route_plan(scenario, &mut plan, fleet, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {
-        duration_s: args.duration.unwrap_or(ROUTES_LIMIT_S),
+        duration_s: args
+            .duration
+            .unwrap_or(ROUTES_LIMIT_S.max(2.0 * routing.makespan_s())),
         ..options
     };
     let flown = Instant::now();

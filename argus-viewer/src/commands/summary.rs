@@ -51,14 +51,33 @@ pub(crate) fn sim_summary(s: &Scenario, plan: &Plan, r: &SimReport, wall_s: f64)
         "position error at capture: {:.3} m RMS\n",
         r.position_rms_m()
     ));
+    let drones = argus_core::file::by_drone(&plan.routes);
     for (k, e) in r.energy_j.iter().enumerate() {
-        let table = plan.routes.get(k).map_or(0.0, |route| route.energy_j);
+        let routes = drones.get(k).map_or(&[][..], |d| d.as_slice());
+        let table: f64 = routes.iter().map(|route| route.energy_j).sum();
         text.push_str(&format!(
             "  d{}: {:.0} J simulated, {:.0} J by the Table 2 estimate\n",
             k + 1,
             e,
             table
         ));
+        if routes.len() > 1 {
+            // Sortie by sortie: the flights from the pad in order, against the routes.
+            for (route, flown) in routes.iter().zip(r.sorties_of(k)) {
+                let simulated = flown
+                    .energy_j()
+                    .map_or("not landed".to_string(), |e| format!("{e:.0} J simulated"));
+                text.push_str(&format!(
+                    "    sortie {}: {simulated}, {:.0} J by the estimate (battery budget {})\n",
+                    route.sortie,
+                    route.energy_j,
+                    s.fleet
+                        .as_ref()
+                        .and_then(|f| f.usable_battery_j())
+                        .map_or("unlimited".to_string(), |b| format!("{b:.0} J"))
+                ));
+            }
+        }
     }
     text
 }

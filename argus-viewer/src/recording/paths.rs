@@ -88,9 +88,10 @@ pub fn camera(id: &str) -> String {
     format!("world/cameras/{id}")
 }
 
-/// `world/routes/<drone>`.
-pub fn route(drone: &str) -> String {
-    format!("world/routes/{drone}")
+/// `world/routes/<route>`: the drone's name, or the drone's and the sortie's (`d1-s2`) when
+/// it flies several ([`argus_core::file::Route::name`]).
+pub fn route(name: &str) -> String {
+    format!("world/routes/{name}")
 }
 
 /// BCPF outlines of all targets, a strip labelled with its target per piece.

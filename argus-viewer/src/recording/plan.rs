@@ -74,7 +74,14 @@ impl Recording {
         if let Some(depot) = depot {
             self.depot(depot)?;
             let d = [depot.x as f32, depot.y as f32, depot.z as f32];
-            for (k, r) in plan.routes.iter().enumerate() {
+            let names = argus_core::file::route_names(&plan.routes);
+            let drones: Vec<&str> = argus_core::file::by_drone(&plan.routes)
+                .iter()
+                .map(|d| d[0].drone.as_str())
+                .collect();
+            for (r, name) in plan.routes.iter().zip(&names) {
+                // A drone's sorties share its colour.
+                let k = drones.iter().position(|d| *d == r.drone).unwrap_or(0);
                 let mut pts = vec![d];
                 for id in &r.cameras {
                     if let Some(c) = plan.cameras.iter().find(|c| &c.id == id) {
@@ -82,9 +89,9 @@ impl Recording {
                     }
                 }
                 pts.push(d);
-                let label = format!("{}: {}", r.drone, r.cameras.join(" → "));
+                let label = format!("{name}: {}", r.cameras.join(" → "));
                 rec.log_static(
-                    paths::route(&r.drone).as_str(),
+                    paths::route(name).as_str(),
                     &rerun::LineStrips3D::new([pts])
                         .with_colors([style::ROUTES[k % style::ROUTES.len()]])
                         .with_radii([rerun::Radius::new_ui_points(2.0)])
@@ -182,11 +189,15 @@ fn statistics(s: &Scenario, plan: &Plan, v: &Verification) -> String {
             md,
             "\n## Routes\n\n| drone | cameras | length | time | energy |\n|---|---|---|---|---|"
         );
-        for r in &plan.routes {
+        for (r, name) in plan
+            .routes
+            .iter()
+            .zip(argus_core::file::route_names(&plan.routes))
+        {
             let _ = writeln!(
                 md,
                 "| {} | {} | {:.1} m | {:.1} s | {:.0} J |",
-                r.drone,
+                name,
                 r.cameras.join(" → "),
                 r.length_m,
                 r.time_s,
