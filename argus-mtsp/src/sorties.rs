@@ -307,6 +307,65 @@ mod tests {
     }
 
     #[test]
+    fn random_fleets_visit_every_stop_once_within_every_battery() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for case in 0..30 {
+            let n = rng.random_range(1..16);
+            let k = rng.random_range(1..4);
+            let pts = std::iter::once(DVec3::ZERO)
+                .chain((0..n).map(|_| {
+                    DVec3::new(
+                        rng.random_range(-60.0..60.0),
+                        rng.random_range(-60.0..60.0),
+                        0.0,
+                    )
+                }))
+                .collect::<Vec<_>>();
+            let farthest = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
+            let mut fleet = Fleet::new(k);
+            fleet.sortie_s = rng.random_range(0.0..10.0);
+            // Enough for the farthest stop's round trip, and up to three times that.
+            let least = 65.63 * 2.0 * farthest + 61.125 * (2.0 + fleet.sortie_s);
+            let battery = least * rng.random_range(1.0..3.0);
+            fleet.battery_j = Some(battery);
+            let objective = [Objective::MinMax, Objective::MinSum, Objective::Energy][case % 3];
+            let p = Problem {
+                stops: vec![
+                    Stop {
+                        dwell_s: 2.0,
+                        heading: None
+                    };
+                    n
+                ],
+                fleet,
+                objective,
+                bounds: Default::default(),
+                energy: Default::default(),
+                cost: Box::new(Euclidean::new(pts)),
+            };
+            let s = solve_sorties(&p, 20.0, &options()).unwrap();
+            let mut seen: Vec<usize> = s
+                .sorties
+                .iter()
+                .flat_map(|x| x.route.stops.clone())
+                .collect();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..n).collect::<Vec<_>>(), "case {case}");
+            for x in &s.sorties {
+                assert!(
+                    x.route.energy_j <= battery * (1.0 + 1e-9),
+                    "case {case}: {x:?}"
+                );
+                assert!(x.drone < k);
+            }
+            let drones: std::collections::BTreeSet<usize> =
+                s.sorties.iter().map(|x| x.drone).collect();
+            assert_eq!(drones.len(), k, "case {case}: every drone listed");
+        }
+    }
+
+    #[test]
     fn one_battery_enough_is_one_sortie_each() {
         let p = ring(10, 20.0, 3, Some(1e9), Objective::MinMax);
         let s = solve_sorties(&p, 30.0, &options()).unwrap();
