@@ -280,8 +280,11 @@ pub(crate) fn advance(
                     Task::Track(w) => {
                         // Slide the setpoint towards where the watch wants it at cruise
                         // speed; turn at the yaw rate; the gimbal at once.
-                        let (want, yaw) = w.follow(now);
-                        approach(sp, want, o.speed_mps, dt);
+                        let (want, yaw) = w.follow(now, sp.position);
+                        // Once with the group, move with it: its velocity is fed forward.
+                        if approach(sp, want, o.speed_mps, dt) {
+                            sp.velocity = w.velocity(now, t).extend(0.0);
+                        }
                         let turn = normalize_signed(yaw - sp.yaw);
                         sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
                         *tilt = w.tilt;

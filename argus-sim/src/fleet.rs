@@ -8,8 +8,8 @@ use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
 use crate::report::{Event, EventKind, Replan, SimReport};
-use crate::surveil::{choose, offers, tasks_to, travel, KEEP_M};
-use crate::watch::Offer;
+use crate::surveil::{assign_views, offers, tasks_to, travel};
+use crate::watch::{Offer, Watch};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
 use glam::DVec3;
@@ -165,19 +165,21 @@ impl Fleet<'_> {
 }
 
 impl Fleet<'_> {
-    /// Send the drones still in the run to configurations for the targets where `now` has
-    /// them: one per drone, chosen among the replan's configurations `sets` and the drones'
-    /// commitments ([`choose`]), matched with the least total travel
-    /// ([`argus_mtsp::assign`]). Logs the replan and every handover, a target whose drone
-    /// changes.
+    /// At time `t`, send the drones still in the run to configurations for the targets where
+    /// `ahead` has them (at time `ahead_t`): at most one each, paired among the replan's
+    /// configurations `sets` and the drones' commitments for the coverage they deliver over
+    /// the horizon ([`assign_views`]). Logs the replan and every handover, a target whose
+    /// drone changes.
     pub(crate) fn hand_over(
         &mut self,
         t: f64,
-        now: &Scenario,
+        ahead: &Scenario,
+        ahead_t: f64,
         sets: &SetSystem,
         o: &SimOptions,
         report: &mut SimReport,
     ) -> Result<(), MissionError> {
+        let now = ahead;
         let n = self.tasks.len();
         let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
         let checker = Checker::new(now);
@@ -194,7 +196,7 @@ impl Fleet<'_> {
             }) else {
                 continue;
             };
-            let (position, yaw) = w.follow(now);
+            let (position, yaw) = w.follow(now, self.setpoints[k].position);
             all.push(Offer {
                 holder: Some(k),
                 position,
@@ -203,42 +205,28 @@ impl Fleet<'_> {
                 covers: checker.covered(position, yaw, w.tilt),
             });
         }
-        let chosen = choose(&all, now.targets.len(), alive.len());
-        let mut costs = Vec::with_capacity(alive.len());
-        for &k in &alive {
-            let from = self.setpoints[k].position;
-            let row: Result<Vec<f64>, MissionError> = chosen
-                .iter()
-                .map(|&c| travel(now, from, all[c].position, (k, n)))
-                .collect();
-            costs.push(row?);
-        }
-        // Taking over what another drone holds, or anything new, costs KEEP_M more than
-        // keeping one's own.
-        let priced: Vec<Vec<f64>> = alive
-            .iter()
-            .zip(&costs)
-            .map(|(&k, row)| {
-                row.iter()
-                    .zip(&chosen)
-                    .map(|(&d, &c)| {
-                        if all[c].holder == Some(k) {
-                            d
-                        } else {
-                            d + KEEP_M
-                        }
-                    })
-                    .collect()
+        // A drone on its way along a climb-over path keeps going: re-tasked at speed beside
+        // a roof or a wall it could not stop on its new way in time.
+        let in_transit: Vec<bool> = (0..n)
+            .map(|k| match self.phase[k] {
+                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
+                _ => false,
             })
             .collect();
-        let matched = argus_mtsp::assign(&priced).expect("path lengths are finite");
+        let speed = o.speed_mps;
+        let picks = assign_views(&all, now.targets.len(), &alive, |k, c| {
+            if in_transit[k] {
+                f64::INFINITY
+            } else {
+                self.setpoints[k].position.distance(all[c].position) / speed
+            }
+        });
         let mut assigned = vec![None; n];
-        let (mut travelled, mut kept) = (0.0, 0);
+        let (mut travelled, mut kept, mut sent) = (0.0, 0, 0);
         for (i, &k) in alive.iter().enumerate() {
-            let Some(j) = matched[i] else { continue };
-            let offer = &all[chosen[j]];
-            travelled += costs[i][j];
-            let w = offer.watch(now);
+            let Some(c) = picks[i] else { continue };
+            let offer = &all[c];
+            let w = offer.watch(now, ahead_t, Watch::clearance_for(o.speed_mps));
             if offer.holder == Some(k) {
                 // It keeps its commitment: the watch is anchored anew where it is going.
                 kept += 1;
@@ -250,6 +238,8 @@ impl Fleet<'_> {
                     self.tasks[k][at] = Task::Track(Box::new(w));
                 }
             } else {
+                sent += 1;
+                travelled += travel(now, self.setpoints[k].position, offer.position, (k, n))?;
                 self.tasks[k] = tasks_to(now, self.setpoints[k].position, w, (k, n))?;
                 self.phase[k] = match self.phase[k] {
                     Phase::Task { .. } => Phase::Task {
@@ -262,9 +252,10 @@ impl Fleet<'_> {
             }
             assigned[k] = Some(offer.clone());
         }
-        let covered: BTreeSet<usize> = chosen
+        let covered: BTreeSet<usize> = assigned
             .iter()
-            .flat_map(|&c| all[c].covers.iter().copied())
+            .flatten()
+            .flat_map(|a: &Offer| a.covers.iter().copied())
             .collect();
         report.events.push(Event {
             t,
@@ -275,7 +266,7 @@ impl Fleet<'_> {
                 sets.configurations.len(),
                 now.targets.len(),
                 kept,
-                chosen.len() - kept,
+                sent,
                 covered.len(),
                 travelled
             ),
@@ -314,6 +305,7 @@ impl Fleet<'_> {
             t,
             configurations: sets.configurations.len(),
             assigned,
+            predicted: Vec::new(),
         });
         Ok(())
     }

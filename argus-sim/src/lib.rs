@@ -44,6 +44,7 @@
 //! assert_eq!(report.captures.len(), 1); // the shot, checked from the pose the drone had
 //! ```
 
+pub mod bound;
 mod checker;
 pub mod controller;
 mod drone;
@@ -54,6 +55,7 @@ mod fleet;
 pub mod mission;
 mod options;
 pub mod path;
+pub mod predict;
 mod report;
 pub mod route;
 pub mod setpoint;

@@ -128,6 +128,8 @@ pub struct Replan {
     /// Per drone, the configuration it was sent to or told to keep (`None`: none; it carries
     /// on with what it did).
     pub assigned: Vec<Option<Offer>>,
+    /// Every target's motion as the fleet estimated it then, from what it had seen.
+    pub predicted: Vec<crate::predict::Motion>,
 }
 
 /// The outcome of a run.

@@ -11,9 +11,10 @@ use crate::error::MissionError;
 use crate::fleet::Fleet;
 use crate::mission::{homeward, Task};
 use crate::options::SimOptions;
+use crate::predict::Observer;
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
 use crate::setpoint::separate;
-use crate::surveil::Surveillance;
+use crate::surveil::{Surveillance, LEAD_S};
 use crate::world::World;
 use argus_core::file::Plan;
 use argus_core::Scenario;
@@ -136,6 +137,10 @@ fn run(
         }
         run.fail_drones(t, &mut mode)?;
         if let Mode::Watch { s, next, ended } = &mut mode {
+            // The fleet sees the targets as often as it samples its coverage.
+            if step % cover_every == 0 {
+                run.observer.observe(t, &run.now);
+            }
             run.watch(t, s, next, ended)?;
         }
         let plan = match &mode {
@@ -197,6 +202,8 @@ struct Run<'a> {
     integral: Vec<DVec3>,
     /// What each drone has touched already (a contact is logged once).
     touching: BTreeSet<(usize, String)>,
+    /// Watching: what the fleet has seen of the targets' motion.
+    observer: Observer,
     report: SimReport,
 }
 
@@ -225,6 +232,7 @@ impl<'a> Run<'a> {
             energy: vec![0.0; n],
             integral: vec![DVec3::ZERO; n],
             touching: BTreeSet::new(),
+            observer: Observer::default(),
             report: SimReport {
                 samples: vec![Vec::new(); n],
                 energy_j: vec![0.0; n],
@@ -302,7 +310,11 @@ impl<'a> Run<'a> {
                 text: format!("watch over after {:.1} s: every drone flies home", t),
             });
         } else if !*ended && t >= *next {
-            let sets = (s.planner)(&self.now).map_err(|e| MissionError::Replan {
+            // Plan for where the targets will be once a drone sent now is there, as their
+            // observed motion predicts.
+            let seen = self.observer.last_seen().unwrap_or(t);
+            let ahead = self.observer.predicted(&self.now, t - seen + LEAD_S);
+            let sets = (s.planner)(&ahead).map_err(|e| MissionError::Replan {
                 t,
                 message: e.to_string(),
             })?;
@@ -311,7 +323,10 @@ impl<'a> Run<'a> {
                 phase: &mut self.phase,
                 setpoints: &self.setpoints,
             };
-            fleet.hand_over(t, &self.now, &sets, self.o, &mut self.report)?;
+            fleet.hand_over(t, &ahead, t + LEAD_S, &sets, self.o, &mut self.report)?;
+            if let Some(r) = self.report.replans.last_mut() {
+                r.predicted = self.observer.motions().to_vec();
+            }
             while *next <= t {
                 *next += s.replan_s;
             }

@@ -1,18 +1,17 @@
 //! Watching moving targets (paper §5 and §8.4). Every `replan_s` the planner runs on where
-//! the targets are now and offers its configurations (its set system). One configuration per
-//! drone is chosen greedily to cover the most targets ([`choose`]) among those and the
-//! configurations the drones hold or fly to, followed to where their targets are now; these
-//! count [`HOLD_BONUS`] more, so that a drone is only moved for a clearly better view (in
-//! transit it covers nothing). The drones are matched to the chosen configurations with the
-//! least total travel (the Hungarian algorithm of [`argus_mtsp::assign`]); a target whose
-//! drone changes is handed over. Between replans each drone keeps its targets in view on its
-//! own ([`Watch::follow`]): it moves and turns with them as if they were one rigid group (up
-//! to [`TRACK_RADIUS_M`] from its configuration, where the way is clear) and looks at their
-//! centre.
+//! the targets are now and offers its configurations (its set system); beside them stand the
+//! configurations the drones hold or fly to, carried along with their targets. Drones and
+//! configurations are paired greedily for the coverage they deliver over the next
+//! [`HORIZON_S`] ([`assign_views`]): a configuration counts the targets it adds for the part of
+//! the horizon left once the drone is there, so that transit counts as lost coverage, and a
+//! move costs [`SWITCH_S`] more, so that a drone is not pulled away for a marginal gain. A
+//! target whose drone changes is handed over. Between replans each drone keeps its pose
+//! relative to the group it watches ([`Watch::follow`]): the group's rigid motion carries the
+//! configuration along, and the group's velocity is fed forward.
 
 use crate::error::MissionError;
 use crate::mission::Task;
-use crate::path::{clear, path, polyline_length, up_across_down};
+use crate::path::{ceiling_within, clear, path, polyline_length, up_across_down};
 use crate::watch::{Offer, Watch, TRACK_RADIUS_M};
 use argus_core::file::SetSystem;
 use argus_core::{PlanError, Scenario};
@@ -21,16 +20,6 @@ use glam::DVec3;
 /// How much more the configuration a drone holds or flies to is worth than a new one covering
 /// as many targets not yet covered: a new one must cover `1 + HOLD_BONUS` times as many.
 pub const HOLD_BONUS: f64 = 1.0;
-
-/// How much shorter, in total, the travel of a matching must be for a drone to give up the
-/// configuration it holds or flies to for another drone to take over, m: without it, drones
-/// that left the depot together swap their destinations over centimetres of difference.
-pub const KEEP_M: f64 = 10.0;
-
-/// A new configuration within this distance of a drone, with a clear straight way there, is
-/// reached by sliding across at its altitude; farther ones by the climb-over path in the
-/// drone's cruise layer (which keeps transits of different drones apart), m.
-pub const SLIDE_M: f64 = 8.0;
 
 /// The planner run at each replan: a scenario in, the configurations to choose from out (its
 /// set system), each of which covers what it says by the coverage predicate.
@@ -163,6 +152,82 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
     chosen
 }
 
+/// How far ahead a replan values coverage, s: a configuration is worth the targets it adds
+/// times the part of the horizon left once the drone is there.
+pub const HORIZON_S: f64 = 15.0;
+
+/// How far ahead a replan plans, s: for where the targets will be, as their observed motion
+/// predicts ([`crate::predict`]), once a drone sent now has settled there.
+pub const LEAD_S: f64 = 1.0;
+
+/// What a drone's move to another configuration costs beyond its flight, s of coverage: it
+/// settles there, and the hysteresis that keeps a drone from being pulled away for a marginal
+/// gain.
+pub const SWITCH_S: f64 = 3.0;
+
+/// Configurations for the drones, each drone at most one, chosen greedily to deliver the most
+/// coverage over the next [`HORIZON_S`]: a pair (drone `k`, offer `c`) is worth the targets `c`
+/// adds to those chosen before, each for the horizon less the time `eta(k, c)` it takes `k`
+/// to be there (0 for the offer it holds, its flight plus [`SWITCH_S`] for any other). An
+/// offer held by one drone is for that drone only; none is within [`SPACING_M`] of one chosen
+/// before. Returns, per drone (`drones` of them), the offer chosen for it; drones whose every
+/// move adds nothing get none.
+pub fn assign_views(
+    offers: &[Offer],
+    targets: usize,
+    drones: &[usize],
+    eta: impl Fn(usize, usize) -> f64,
+) -> Vec<Option<usize>> {
+    let mut covered = vec![false; targets];
+    let mut out: Vec<Option<usize>> = vec![None; drones.len()];
+    let mut open = vec![true; offers.len()];
+    // The time each pair's view would start.
+    let start: Vec<Vec<f64>> = drones
+        .iter()
+        .map(|&k| {
+            (0..offers.len())
+                .map(|c| match offers[c].holder {
+                    Some(h) if h == k => 0.0,
+                    Some(_) => f64::INFINITY,
+                    None => eta(k, c) + SWITCH_S,
+                })
+                .collect()
+        })
+        .collect();
+    loop {
+        let mut best: Option<(usize, usize, f64)> = None;
+        for (i, row) in start.iter().enumerate() {
+            if out[i].is_some() {
+                continue;
+            }
+            for (c, &t0) in row.iter().enumerate() {
+                let left = HORIZON_S - t0;
+                if left <= 0.0 || !open[c] {
+                    continue;
+                }
+                let gain = offers[c].covers.iter().filter(|&&t| !covered[t]).count() as f64 * left;
+                if gain > best.map_or(0.0, |b| b.2) {
+                    best = Some((i, c, gain));
+                }
+            }
+        }
+        let Some((i, c, _)) = best else { break };
+        open[c] = false;
+        let crowded = out
+            .iter()
+            .flatten()
+            .any(|&d| offers[d].position.distance(offers[c].position) < SPACING_M);
+        if crowded {
+            continue;
+        }
+        for &t in &offers[c].covers {
+            covered[t] = true;
+        }
+        out[i] = Some(c);
+    }
+    out
+}
+
 /// The tasks that take a drone from `from` to `w` and hold it there: straight across when
 /// the way is clear ([`way`]), a climb-over path otherwise.
 pub fn tasks_to(
@@ -171,6 +236,14 @@ pub fn tasks_to(
     w: Watch,
     layer: (usize, usize),
 ) -> Result<Vec<Task>, MissionError> {
+    // Where the straight way is clear even at the lower end, the watch itself takes the drone
+    // there, to where its targets are by then rather than where they were.
+    let low = from.z.min(w.position.z);
+    if ceiling_within(now, from.truncate(), w.position.truncate(), w.clearance_m)
+        .is_ok_and(|top| top <= low)
+    {
+        return Ok(vec![Task::Track(Box::new(w))]);
+    }
     let points = way(now, from, w.position, layer)?;
     let mut tasks = Vec::new();
     if points.len() > 1
@@ -184,9 +257,9 @@ pub fn tasks_to(
     Ok(tasks)
 }
 
-/// The way from `a` to `b`: straight across when they are within [`SLIDE_M`] and the way is
-/// [`clear`] at the higher of their altitudes (rising or sinking at the lower end), else the
-/// climb-over [`path`] in the drone's cruise layer. Ends at `b`.
+/// The way from `a` to `b`: straight across when the way is [`clear`] at the higher of their
+/// altitudes (rising or sinking at the lower end), else the climb-over [`path`] in the drone's
+/// cruise layer. Ends at `b`.
 pub fn way(
     now: &Scenario,
     a: DVec3,
@@ -194,7 +267,7 @@ pub fn way(
     layer: (usize, usize),
 ) -> Result<Vec<DVec3>, MissionError> {
     let z = a.z.max(b.z);
-    if a.distance(b) > SLIDE_M || !clear(now, a.truncate(), b.truncate(), z) {
+    if !clear(now, a.truncate(), b.truncate(), z) {
         return path(now, a, b, layer);
     }
     Ok(up_across_down(a, b, z))
@@ -281,8 +354,8 @@ mod tests {
     fn a_watch_follows_its_targets_and_keeps_out_of_walls() {
         let mut s = read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
         let sets = default_planner(&s).unwrap();
-        let w = offers(&sets, &s, 2.0)[0].watch(&s);
-        assert_eq!(w.follow(&s), (w.position, w.yaw));
+        let w = offers(&sets, &s, 2.0)[0].watch(&s, 0.0, 1.0);
+        assert_eq!(w.follow(&s, w.position), (w.position, w.yaw));
         // Move every target 1 m east: the watch moves with them and looks the same way.
         let east = DVec2::X;
         for t in &mut s.targets {
@@ -290,7 +363,7 @@ mod tests {
             t.b += east;
         }
         s.obstacles.clear();
-        let (at, yaw) = w.follow(&s);
+        let (at, yaw) = w.follow(&s, w.position);
         assert!((at - w.position - east.extend(0.0)).length() < 1e-9);
         assert!((yaw - w.yaw).abs() < 1e-9);
         // A wall across the way: it stays and only turns.
@@ -304,7 +377,7 @@ mod tests {
             height: None,
         };
         s.obstacles.push(wall);
-        let (at, _) = w.follow(&s);
+        let (at, _) = w.follow(&s, w.position);
         assert_eq!(at, w.position);
     }
 }

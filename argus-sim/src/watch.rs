@@ -1,7 +1,8 @@
 //! What a watching drone holds: a configuration ([`Offer`]) and, once sent there, the targets
 //! it keeps in view as they move ([`Watch`]).
 
-use crate::path::clear;
+use crate::path::{ceiling_within, CLEARANCE_M};
+use crate::setpoint::BRAKE_MPS2;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::{DVec2, DVec3};
@@ -22,15 +23,58 @@ pub struct Watch {
     pub targets: Vec<usize>,
     /// Their midpoints and headings (radians) when it was planned.
     pub anchors: Vec<(DVec2, f64)>,
+    /// When the anchors were observed, s.
+    pub since_s: f64,
+    /// How far the straight moves of the drone keep from everything, m: the path clearance
+    /// and the distance it needs to stop from cruise speed ([`Watch::clearance_for`]).
+    pub clearance_m: f64,
 }
 
 impl Watch {
-    /// Where to hold and which way to look now that the targets are where `now` puts them.
-    /// The ideal is the configuration carried along with its targets as one rigid group:
-    /// turned about their centre by their mean turn and moved with the centre. The drone goes
-    /// there when that is within [`TRACK_RADIUS_M`] and the straight way is clear (else as
-    /// far along as [`TRACK_RADIUS_M`] allows, or not at all), and looks at the centre as the
-    /// ideal would.
+    /// The clearance of a watch flown at `speed_mps`: [`CLEARANCE_M`] and the braking
+    /// distance at [`BRAKE_MPS2`], so that a drone re-tasked at speed stops short of what its
+    /// new way passes.
+    ///
+    /// ```
+    /// assert_eq!(argus_sim::watch::Watch::clearance_for(4.0), 1.0 + 4.0);
+    /// ```
+    pub fn clearance_for(speed_mps: f64) -> f64 {
+        CLEARANCE_M + speed_mps * speed_mps / (2.0 * BRAKE_MPS2)
+    }
+
+    /// The targets' rigid motion since the anchors: the rotation about their centre (radians)
+    /// and where the centre is now. Of two or more targets, the rotation that best carries
+    /// their anchored midpoints onto today's (least squares, the 2D Procrustes angle); of one,
+    /// its turn.
+    fn motion(&self, now: &Scenario) -> (DVec2, DVec2, f64) {
+        let n = self.targets.len() as f64;
+        let was = self.anchors.iter().map(|a| a.0).sum::<DVec2>() / n;
+        let is = self
+            .targets
+            .iter()
+            .map(|&t| now.targets[t].midpoint())
+            .sum::<DVec2>()
+            / n;
+        let (mut dot, mut cross) = (0.0, 0.0);
+        for (&t, a) in self.targets.iter().zip(&self.anchors) {
+            let (u, v) = (a.0 - was, now.targets[t].midpoint() - is);
+            dot += u.dot(v);
+            cross += u.perp_dot(v);
+        }
+        let turn = if self.targets.len() >= 2 && (dot * dot + cross * cross) > 1e-6 {
+            cross.atan2(dot)
+        } else {
+            let t = self.targets[0];
+            normalize_signed(now.targets[t].pose.to_angle() - self.anchors[0].1)
+        };
+        (was, is, turn)
+    }
+
+    /// Where to hold and which way to look now that the targets are where `now` puts them,
+    /// for a drone whose setpoint is at `from`: the configuration carried along with its
+    /// targets as one rigid group ([`Watch::motion`]), its pan turned with them. The drone
+    /// goes there when the straight way from `from` is clear by [`Watch::clearance_m`] at the
+    /// lower of the two altitudes; else it holds where it is.
     ///
     /// ```
     /// use argus_sim::watch::Watch;
@@ -41,48 +85,39 @@ impl Watch {
     ///     "s.json", "s").unwrap();
     /// // A camera 5 m in front of the target, looking back at it.
     /// let w = Watch { position: DVec3::new(5.0, 0.0, 2.0), yaw: std::f64::consts::PI,
-    ///     tilt: 0.0, targets: vec![0], anchors: vec![(DVec2::ZERO, 0.0)] };
+    ///     tilt: 0.0, targets: vec![0], anchors: vec![(DVec2::ZERO, 0.0)], since_s: 0.0,
+    ///     clearance_m: 1.0 };
     /// // The target turns 30° to the left: the camera goes round with it.
     /// s.targets[0] = s.targets[0].moved(DVec2::ZERO, 30f64.to_radians());
-    /// let (at, yaw) = w.follow(&s);
+    /// let (at, yaw) = w.follow(&s, w.position);
     /// assert!((at.truncate() - DVec2::from_angle(30f64.to_radians()) * 5.0).length() < 1e-9);
     /// assert!((yaw - (-150f64).to_radians()).abs() < 1e-9); // 210°, in (−180°, 180°]
     /// ```
-    pub fn follow(&self, now: &Scenario) -> (DVec3, f64) {
-        let n = self.targets.len();
-        if n == 0 {
+    pub fn follow(&self, now: &Scenario, from: DVec3) -> (DVec3, f64) {
+        if self.targets.is_empty() {
             return (self.position, self.yaw);
         }
-        let centre = |v: &mut dyn Iterator<Item = DVec2>| v.sum::<DVec2>() / n as f64;
-        let was = centre(&mut self.anchors.iter().map(|a| a.0));
-        let is = centre(&mut self.targets.iter().map(|&t| now.targets[t].midpoint()));
-        // The mean turn, as the direction of the mean of unit turns.
-        let turn = self
-            .targets
-            .iter()
-            .zip(&self.anchors)
-            .map(|(&t, a)| DVec2::from_angle(now.targets[t].pose.to_angle() - a.1))
-            .sum::<DVec2>();
-        let turn = if turn.length() > 1e-9 {
-            turn.to_angle()
-        } else {
-            0.0
-        };
-        let home = self.position.truncate();
-        let ideal = is + DVec2::from_angle(turn).rotate(home - was);
-        let mut at = home + (ideal - home).clamp_length_max(TRACK_RADIUS_M);
-        if !clear(now, home, at, self.position.z) {
-            at = home;
+        let (was, is, turn) = self.motion(now);
+        let ideal = is + DVec2::from_angle(turn).rotate(self.position.truncate() - was);
+        let low = from.z.min(self.position.z);
+        let ok = ceiling_within(now, from.truncate(), ideal, self.clearance_m)
+            .is_ok_and(|top| top <= low);
+        let at = if ok { ideal } else { from.truncate() };
+        (
+            at.extend(self.position.z),
+            normalize_signed(self.yaw + turn),
+        )
+    }
+
+    /// The targets' mean velocity between the anchors (at [`Watch::since_s`]) and `now` (at
+    /// `t`), m/s: what a drone in formation moves with. Zero until half a second has passed.
+    pub fn velocity(&self, now: &Scenario, t: f64) -> DVec2 {
+        let dt = t - self.since_s;
+        if self.targets.is_empty() || dt < 0.5 {
+            return DVec2::ZERO;
         }
-        // Look at the centre as the ideal pose would.
-        let ideal_yaw = self.yaw + turn;
-        let (from_ideal, from_here) = (is - ideal, is - at);
-        let yaw = if from_ideal.length() > 0.5 && from_here.length() > 0.5 {
-            ideal_yaw + normalize_signed(from_here.to_angle() - from_ideal.to_angle())
-        } else {
-            ideal_yaw
-        };
-        (at.extend(self.position.z), normalize_signed(yaw))
+        let (was, is, _) = self.motion(now);
+        (is - was) / dt
     }
 }
 
@@ -102,9 +137,12 @@ pub struct Offer {
 }
 
 impl Offer {
-    /// The watch that holds this configuration, anchored on the targets' poses in `now`.
-    pub fn watch(&self, now: &Scenario) -> Watch {
+    /// The watch that holds this configuration, anchored on the targets' poses in `now` at
+    /// time `t`, its straight moves `clearance_m` clear of everything.
+    pub fn watch(&self, now: &Scenario, t: f64, clearance_m: f64) -> Watch {
         Watch {
+            since_s: t,
+            clearance_m,
             position: self.position,
             yaw: self.yaw,
             tilt: self.tilt,

@@ -89,15 +89,19 @@ fn standing_targets_are_all_covered_once_the_drones_arrive() {
     let fraction = r.coverage_fraction(settled, 60.0).unwrap();
     let n = s.targets.len() as f64;
     assert!(fraction >= claimed.len() as f64 / n - 0.02, "{fraction}");
-    // Nothing moves, so no drone is moved once out: the later replans keep every drone.
-    for replan in &r.replans[1..] {
+    // Nothing moves, so no drone is moved once there: the replans after every drone has
+    // arrived keep every drone.
+    for replan in r.replans.iter().filter(|p| p.t > settled) {
         for (k, a) in replan.assigned.iter().enumerate() {
             if let Some(a) = a {
                 assert_eq!(a.holder, Some(k), "at {} s", replan.t);
             }
         }
     }
-    assert!(r.events.iter().all(|e| e.kind != EventKind::Handover));
+    assert!(r
+        .events
+        .iter()
+        .all(|e| e.kind != EventKind::Handover || e.t <= settled));
 }
 
 #[test]
@@ -155,4 +159,43 @@ fn a_failed_drones_targets_are_handed_over_at_once() {
         .collect();
     assert!(!landed.contains(&Some(0)));
     assert!(landed.contains(&Some(1)) && landed.contains(&Some(2)));
+}
+
+#[test]
+fn walkers_in_straight_lines_are_covered_once_the_drones_have_arrived() {
+    // Two groups of the plaza's people on open ground, each walking straight on at 0.5 m/s,
+    // facing where it goes: constant velocity, which the fleet's prediction gets exactly.
+    let mut s = walkers(2);
+    s.obstacles.clear();
+    s.tracks = (0..s.targets.len())
+        .map(|i| {
+            let t = &s.targets[i];
+            let heading = if i % 2 == 0 { 0.3 } else { 2.0 };
+            let dir = glam::DVec2::from_angle(heading);
+            Track {
+                target: i,
+                keys: vec![
+                    Key {
+                        t: 0.0,
+                        at: t.midpoint(),
+                        heading,
+                    },
+                    Key {
+                        t: 90.0,
+                        at: t.midpoint() + dir * 45.0,
+                        heading,
+                    },
+                ],
+            }
+        })
+        .collect();
+    let r = watch(&s, 4, 2.0, 90.0, &options(&s));
+    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    let settled = r.settled_at().expect("every drone arrives");
+    let fraction = r.coverage_fraction(settled, 90.0).unwrap();
+    println!(
+        "settled at {settled:.1} s; covered {:.1} % from then on",
+        fraction * 100.0
+    );
+    assert!(fraction >= 0.95, "{fraction} from {settled} s on");
 }

@@ -6,7 +6,7 @@
 
 use super::parse::{parse_failure, parse_wind};
 use super::progress::sim_bar;
-use super::summary::{sim_summary, watch_summary};
+use super::summary::{bound_summary, sim_summary, watch_summary};
 use super::{record, recorded, route_plan, write_or_print, RecordArgs};
 use crate::recording::Recording;
 use crate::{CliError, Output};
@@ -87,6 +87,8 @@ pub struct SimulateArgs {
 pub const ROUTES_LIMIT_S: f64 = 3600.0;
 /// Longest default watch of moving targets, s.
 pub const WATCH_LIMIT_S: f64 = 600.0;
+/// How often the teleport bound of a watch is sampled, s.
+pub const BOUND_EVERY_S: f64 = 2.0;
 /// Time a watch allows for flying home and landing, s.
 pub const HOMING_S: f64 = 600.0;
 /// Default time between replans, s.
@@ -329,12 +331,28 @@ fn watch(
         ..Output::default()
     };
     out.stderr.push_str(&watch_summary(&report, until_s, wall));
+    // What a teleporting fleet of as many drones covers: the reference the watch is set
+    // against.
+    let times: Vec<f64> = (0..)
+        .map(|i| i as f64 * BOUND_EVERY_S)
+        .take_while(|&t| t <= until_s)
+        .collect();
+    let bound = argus_sim::bound::teleport(
+        scenario,
+        fleet.drones,
+        fleet.altitude,
+        &times,
+        watching.planner,
+    )
+    .map_err(CliError::input)?;
+    out.stderr
+        .push_str(&bound_summary(&report, &bound, fleet.drones, until_s));
     if let Some(recording) = &args.record.sink(true) {
         let t0 = Instant::now();
         let rec = Recording::open(&recording.0, &scenario.name, recording.1)?;
         rec.scenario(scenario, None)?;
         rec.depot(fleet.depot)?;
-        rec.watch(scenario, &report, &out.stderr)?;
+        rec.watch(scenario, &report, &bound, &out.stderr)?;
         rec.finish()?;
         out.stderr.push_str(&recorded(&recording.0, t0));
     }

@@ -35,6 +35,28 @@ pub(crate) fn watch_summary(r: &SimReport, until_s: f64, wall_s: f64) -> String 
     text
 }
 
+/// The teleport bound of a watch ([`argus_sim::bound::teleport`]) and the fleet's coverage
+/// against it, both averaged over the watch.
+pub(crate) fn bound_summary(
+    r: &SimReport,
+    bound: &[argus_sim::CoverageSample],
+    drones: usize,
+    until_s: f64,
+) -> String {
+    let mean = bound
+        .iter()
+        .map(|b| b.covered.len() as f64 / r.targets.max(1) as f64)
+        .sum::<f64>()
+        / bound.len().max(1) as f64;
+    let fleet = r.coverage_fraction(0.0, until_s).unwrap_or(0.0);
+    format!(
+        "teleport bound ({drones} drones at the best configurations for where the targets are, every {} s): {:.1} % on average; the fleet covers {:.2}× it\n",
+        super::simulate::BOUND_EVERY_S,
+        mean * 100.0,
+        if mean > 0.0 { fleet / mean } else { 0.0 }
+    )
+}
+
 /// The end of a run that flew routes: viewpoints, targets, position error at capture, energy
 /// against the Table 2 estimate, and what every run reports.
 pub(crate) fn sim_summary(s: &Scenario, plan: &Plan, r: &SimReport, wall_s: f64) -> String {

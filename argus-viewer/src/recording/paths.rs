@@ -27,6 +27,7 @@
 //! world/watch/cameras           moving targets: the configurations of the latest replan,
 //!                               labelled with the drone sent (sim_time)
 //! coverage                      fraction of the targets covered now (sim_time)
+//! coverage/bound                moving targets: the teleport bound's fraction (sim_time)
 //! drones/<d>/thrust/r0…r3       rotor thrusts, N
 //! drones/<d>/energy_j           energy spent, J
 //! drones/<d>/tracking_error_m   distance from the setpoint, m
@@ -55,6 +56,8 @@ pub const DEPOT: &str = "world/depot";
 pub const EVENTS: &str = "events";
 /// Fraction of the targets covered now.
 pub const COVERAGE: &str = "coverage";
+/// The teleport bound of a watch, as a fraction of the targets (sim_time).
+pub const COVERAGE_BOUND: &str = "coverage/bound";
 /// The configurations of the latest replan.
 pub const WATCH_CAMERAS: &str = "world/watch/cameras";
 

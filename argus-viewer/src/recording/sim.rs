@@ -53,9 +53,27 @@ impl Recording {
 
     /// Log a watch of moving targets: what every run has, the configurations of every
     /// replan, labelled with the drone sent to each, and `summary` as the statistics.
-    pub fn watch(&self, s: &Scenario, r: &SimReport, summary: &str) -> Result<(), CliError> {
+    pub fn watch(
+        &self,
+        s: &Scenario,
+        r: &SimReport,
+        bound: &[argus_sim::CoverageSample],
+        summary: &str,
+    ) -> Result<(), CliError> {
         self.fleet(s, r)?;
         let rec = self.stream();
+        // The teleport bound beside the fleet's coverage.
+        send(
+            rec,
+            paths::COVERAGE_BOUND,
+            TimeColumn::new_duration_secs(SIM_TIME, bound.iter().map(|b| b.t)),
+            rerun::Scalars::new(
+                bound
+                    .iter()
+                    .map(|b| b.covered.len() as f64 / r.targets.max(1) as f64),
+            )
+            .columns_of_unit_batches(),
+        )?;
         rec.log_static(
             paths::STATS,
             &rerun::TextDocument::from_markdown(format!(

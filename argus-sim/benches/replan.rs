@@ -1,0 +1,69 @@
+//! Replanning latency of a watch: what one replan computes for 50 moving targets — the
+//! planner's configurations on the predicted scene, the offers a drone can hold, and the
+//! pairing of 10 drones with them ([`assign_views`]) — in 2D (50 random targets, BCPF and the
+//! sweep) and in 3D (a walking plaza of 50 people, the slice planner). The pairing alone is
+//! measured beside each, in the same run.
+//!
+//! `cargo bench -p argus-sim --bench replan`
+
+use argus_3d::generate::{plaza, PlazaOptions};
+use argus_core::generate::{generate, GenerateOptions};
+use argus_core::{file, Scenario};
+use argus_sim::surveil::{assign_views, default_planner, offers};
+use criterion::{criterion_group, criterion_main, Criterion};
+use glam::DVec3;
+
+fn flat() -> Scenario {
+    let f = generate(&GenerateOptions {
+        targets: 50,
+        seed: 3,
+        width: 60.0,
+        height: 60.0,
+        ..Default::default()
+    })
+    .expect("generate");
+    file::validate_scenario(&f, "flat-50").expect("valid")
+}
+
+fn solid() -> Scenario {
+    let f = plaza(&PlazaOptions {
+        seed: 3,
+        people: 50,
+        walk_mps: Some(0.8),
+        ..Default::default()
+    })
+    .expect("plaza");
+    file::validate_scenario(&f, "plaza-50").expect("valid")
+}
+
+fn replan(s: &Scenario, altitude: f64) -> Vec<Option<usize>> {
+    let sets = default_planner(s).expect("plan");
+    let all = offers(&sets, s, altitude);
+    pair(s, &all)
+}
+
+fn pair(s: &Scenario, all: &[argus_sim::watch::Offer]) -> Vec<Option<usize>> {
+    let drones: Vec<usize> = (0..10).collect();
+    let at = |k: usize| DVec3::new(5.0 * k as f64, -5.0, 4.0);
+    assign_views(all, s.targets.len(), &drones, |k, c| {
+        at(k).distance(all[c].position) / 4.0
+    })
+}
+
+fn bench_replan(c: &mut Criterion) {
+    let mut group = c.benchmark_group("replan, 50 moving targets, 10 drones");
+    group.sample_size(20);
+    for (name, s, altitude) in [("2D", flat(), 2.0), ("3D", solid(), 4.0)] {
+        group.bench_function(format!("{name}: plan, offers and pairing"), |b| {
+            b.iter(|| replan(&s, altitude))
+        });
+        let all = offers(&default_planner(&s).unwrap(), &s, altitude);
+        group.bench_function(format!("{name}: pairing alone"), |b| {
+            b.iter(|| pair(&s, &all))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_replan);
+criterion_main!(benches);
