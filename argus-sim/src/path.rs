@@ -48,6 +48,33 @@ pub fn ceiling_within(
     b: DVec2,
     clearance: f64,
 ) -> Result<f64, Unclimbable> {
+    ceiling_beside(scenario, a, b, clearance, clearance)
+}
+
+/// [`ceiling`] over what comes within `horizontal` metres of the way, `vertical` metres above
+/// its top: for a drone that may slide `horizontal` metres aside (braking from speed) but
+/// holds its altitude.
+///
+/// ```
+/// // A wall 10 m tall, 3 m east of a way north: clear of it within 1 m, not within 5 m.
+/// let s = argus_core::file::parse_scenario(r#"{"format": "argus-scenario/1",
+///     "camera": {"aov_deg": 60, "r_max": 10},
+///     "targets": [{"id": "t", "a": [20, 0], "b": [20, 1], "height": 1.8}],
+///     "obstacles": [{"id": "w", "points": [[3, 0], [3, 10]], "height": 10}]}"#,
+///     "s.json", "s").unwrap();
+/// use glam::DVec2;
+/// let (a, b) = (DVec2::new(0.0, 0.0), DVec2::new(0.0, 10.0));
+/// assert_eq!(argus_sim::path::ceiling_beside(&s, a, b, 1.0, 1.0).unwrap(), 0.0);
+/// assert_eq!(argus_sim::path::ceiling_beside(&s, a, b, 5.0, 1.0).unwrap(), 11.0);
+/// ```
+pub fn ceiling_beside(
+    scenario: &Scenario,
+    a: DVec2,
+    b: DVec2,
+    horizontal: f64,
+    vertical: f64,
+) -> Result<f64, Unclimbable> {
+    let clearance = horizontal;
     let way = Segment::new(a, b);
     let near = |s: &Segment| {
         segments_intersect(&way, s)
@@ -65,7 +92,7 @@ pub fn ceiling_within(
         let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
         if encloses || o.edges().any(|e| near(&e)) {
             match o.height {
-                Some(h) => top = top.max(h + clearance),
+                Some(h) => top = top.max(h + vertical),
                 None => {
                     return Err(Unclimbable {
                         obstacle: o.id.clone(),
@@ -76,7 +103,7 @@ pub fn ceiling_within(
     }
     for t in &scenario.targets {
         if near(&t.segment()) {
-            top = top.max(t.top() + clearance);
+            top = top.max(t.top() + vertical);
         }
     }
     Ok(top)

@@ -11,7 +11,7 @@
 
 use crate::error::MissionError;
 use crate::mission::Task;
-use crate::path::{ceiling_within, clear, path, polyline_length, up_across_down};
+use crate::path::{ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M};
 use crate::watch::{Offer, Watch, TRACK_RADIUS_M};
 use argus_core::file::SetSystem;
 use argus_core::{PlanError, Scenario};
@@ -228,6 +228,10 @@ pub fn assign_views(
     out
 }
 
+/// How far a watch takes its drone straight across at the watch's altitude, m; farther moves
+/// are flown in the drone's cruise layer ([`tasks_to`]).
+pub const DIRECT_M: f64 = 12.0;
+
 /// The tasks that take a drone from `from` to `w` and hold it there: straight across when
 /// the way is clear ([`way`]), a climb-over path otherwise.
 pub fn tasks_to(
@@ -236,10 +240,18 @@ pub fn tasks_to(
     w: Watch,
     layer: (usize, usize),
 ) -> Result<Vec<Task>, MissionError> {
-    // Where the straight way is clear even at the lower end, the watch itself takes the drone
-    // there, to where its targets are by then rather than where they were.
+    // Near, where the straight way is clear even at the lower end, the watch itself takes the
+    // drone there, to where its targets are by then rather than where they were; farther, the
+    // drone flies in its own cruise layer, which keeps the transits of two drones apart.
     let low = from.z.min(w.position.z);
-    if ceiling_within(now, from.truncate(), w.position.truncate(), w.clearance_m)
+    if from.distance(w.position) <= DIRECT_M
+        && ceiling_beside(
+            now,
+            from.truncate(),
+            w.position.truncate(),
+            w.clearance_m,
+            CLEARANCE_M,
+        )
         .is_ok_and(|top| top <= low)
     {
         return Ok(vec![Task::Track(Box::new(w))]);
@@ -257,9 +269,9 @@ pub fn tasks_to(
     Ok(tasks)
 }
 
-/// The way from `a` to `b`: straight across when the way is [`clear`] at the higher of their
-/// altitudes (rising or sinking at the lower end), else the climb-over [`path`] in the drone's
-/// cruise layer. Ends at `b`.
+/// The way from `a` to `b`: straight across when they are within [`DIRECT_M`] and the way is
+/// [`clear`] at the higher of their altitudes (rising or sinking at the lower end), else the
+/// climb-over [`path`] in the drone's cruise layer. Ends at `b`.
 pub fn way(
     now: &Scenario,
     a: DVec3,
@@ -267,7 +279,7 @@ pub fn way(
     layer: (usize, usize),
 ) -> Result<Vec<DVec3>, MissionError> {
     let z = a.z.max(b.z);
-    if !clear(now, a.truncate(), b.truncate(), z) {
+    if a.distance(b) > DIRECT_M || !clear(now, a.truncate(), b.truncate(), z) {
         return path(now, a, b, layer);
     }
     Ok(up_across_down(a, b, z))

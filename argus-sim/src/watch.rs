@@ -1,7 +1,7 @@
 //! What a watching drone holds: a configuration ([`Offer`]) and, once sent there, the targets
 //! it keeps in view as they move ([`Watch`]).
 
-use crate::path::{ceiling_within, CLEARANCE_M};
+use crate::path::{ceiling_beside, CLEARANCE_M};
 use crate::setpoint::BRAKE_MPS2;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
@@ -100,7 +100,7 @@ impl Watch {
         let (was, is, turn) = self.motion(now);
         let ideal = is + DVec2::from_angle(turn).rotate(self.position.truncate() - was);
         let low = from.z.min(self.position.z);
-        let ok = ceiling_within(now, from.truncate(), ideal, self.clearance_m)
+        let ok = ceiling_beside(now, from.truncate(), ideal, self.clearance_m, CLEARANCE_M)
             .is_ok_and(|top| top <= low);
         let at = if ok { ideal } else { from.truncate() };
         (

@@ -26,6 +26,8 @@
 //! world/targets/<id>/now        marker: covered by some drone now or not (sim_time colour)
 //! world/watch/cameras           moving targets: the configurations of the latest replan,
 //!                               labelled with the drone sent (sim_time)
+//! world/watch/predicted         moving targets: each target's predicted path over the
+//!                               replan's horizon (sim_time)
 //! coverage                      fraction of the targets covered now (sim_time)
 //! coverage/bound                moving targets: the teleport bound's fraction (sim_time)
 //! drones/<d>/thrust/r0…r3       rotor thrusts, N
@@ -60,6 +62,8 @@ pub const COVERAGE: &str = "coverage";
 pub const COVERAGE_BOUND: &str = "coverage/bound";
 /// The configurations of the latest replan.
 pub const WATCH_CAMERAS: &str = "world/watch/cameras";
+/// Moving targets: each target's path over the replan's horizon, as the fleet predicted it.
+pub const WATCH_PREDICTED: &str = "world/watch/predicted";
 
 /// `world/drones/<drone>`.
 pub fn drone(id: &str) -> String {

@@ -105,6 +105,22 @@ impl Recording {
                     })),
             )
             .map_err(log_err)?;
+            // Where the fleet predicted each target would walk over the replan's horizon.
+            let strips = replan.predicted.iter().map(|m| {
+                (0..=argus_sim::surveil::HORIZON_S as usize)
+                    .map(|dt| {
+                        let (at, _) = m.after(dt as f64);
+                        [at.x as f32, at.y as f32, 0.1]
+                    })
+                    .collect::<Vec<_>>()
+            });
+            rec.log(
+                paths::WATCH_PREDICTED,
+                &rerun::LineStrips3D::new(strips)
+                    .with_colors([style::PREDICTED])
+                    .with_radii([rerun::Radius::new_ui_points(1.5)]),
+            )
+            .map_err(log_err)?;
         }
         rec.reset_time();
         Ok(())

@@ -18,6 +18,8 @@ pub const TARGET: [u8; 4] = [200, 200, 200, 255];
 pub const OBSTACLE: [u8; 4] = [120, 120, 130, 255];
 /// Cameras and their views.
 pub const CAMERA: [u8; 4] = [70, 140, 255, 255];
+/// Moving targets' predicted paths, translucent orange.
+pub const PREDICTED: [u8; 4] = [255, 150, 40, 160];
 /// Fields of view, translucent.
 pub const FOV: [u8; 4] = [70, 140, 255, 110];
 /// BCPF outlines.
