@@ -5,16 +5,19 @@
 //!   lag, and a momentum-theory power model calibrated to the paper's 61.125 W hover;
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
 //!   saturation;
-//! - [`mission`]: each drone's tasks: transits, captures, landing;
+//! - [`mission`]: each drone's tasks: transits, captures, landing, battery swaps between
+//!   sorties;
 //! - [`export`]: the same missions for PX4 and ArduPilot (QGroundControl `.plan`, QGC WPL);
 //! - [`path`]: the climb-over paths through the scene and their lengths;
 //! - [`route()`]: a fixed fleet's routes over a plan's cameras (`argus-mtsp`, legs priced as
-//!   the drones fly them);
+//!   the drones fly them), in battery-sized sorties when one battery is not enough;
 //! - [`setpoint`]: braking into corners and goals, separation between flying drones;
 //! - [`simulate()`]: the physics loop at 240 Hz in a rapier3d world, collisions, captures,
 //!   energy, what the fleet covers over time ([`SimReport`], its [`Event`]s by [`EventKind`]);
-//! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning, Hungarian
-//!   handover, and local tracking ([`watch`]).
+//! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning on the scene
+//!   [`predict`]ed from what the fleet has seen, pairing drones with configurations for the
+//!   coverage they deliver over a horizon, handover, and formation keeping ([`watch`]);
+//!   [`bound`]: the teleporting fleet a watch is set against.
 //!
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.
 //!

@@ -54,7 +54,8 @@ pub fn simulate_with_progress(
 }
 
 /// Watch `scenario`'s moving targets with `drones` drones: replan every
-/// [`Surveillance::replan_s`], hand configurations over with the Hungarian algorithm, track
+/// [`Surveillance::replan_s`] on the scene predicted from what the fleet has seen, pair drones
+/// with configurations for the coverage they deliver ([`crate::surveil::assign_views`]), track
 /// locally in between, and fly home when [`Surveillance::until_s`] is reached
 /// ([`crate::surveil`](mod@crate::surveil)). `o.duration_s` still ends the run. Failures hand the failed drone's
 /// targets over at once (an immediate replan). Calls `progress` once per simulated second.
