@@ -246,14 +246,17 @@ mod tests {
             .collect();
         let mut fleet = Fleet::new(k);
         fleet.battery_j = battery;
+        problem(pts, fleet, objective, 5.0)
+    }
+
+    /// A stop at each of `pts` but the first (the depot), each held `dwell_s`.
+    fn problem(pts: Vec<DVec3>, fleet: Fleet, objective: Objective, dwell_s: f64) -> Problem {
+        let stop = Stop {
+            dwell_s,
+            heading: None,
+        };
         Problem {
-            stops: vec![
-                Stop {
-                    dwell_s: 5.0,
-                    heading: None
-                };
-                n
-            ],
+            stops: vec![stop; pts.len() - 1],
             fleet,
             objective,
             bounds: Default::default(),
@@ -330,20 +333,7 @@ mod tests {
             let battery = least * rng.random_range(1.0..3.0);
             fleet.battery_j = Some(battery);
             let objective = [Objective::MinMax, Objective::MinSum, Objective::Energy][case % 3];
-            let p = Problem {
-                stops: vec![
-                    Stop {
-                        dwell_s: 2.0,
-                        heading: None
-                    };
-                    n
-                ],
-                fleet,
-                objective,
-                bounds: Default::default(),
-                energy: Default::default(),
-                cost: Box::new(Euclidean::new(pts)),
-            };
+            let p = problem(pts, fleet, objective, 2.0);
             let s = solve_sorties(&p, 20.0, &options()).unwrap();
             let mut seen: Vec<usize> = s
                 .sorties
