@@ -78,7 +78,7 @@ impl std::fmt::Debug for Surveillance<'_> {
 }
 
 /// The configurations of `sets`, 2D ones at `altitude`, leaving out those a drone cannot
-/// hold: within [`CLEARANCE_M`](crate::path::CLEARANCE_M) of something as tall
+/// hold: within [`CLEARANCE_M`] of something as tall
 /// ([`clear`]); the planner's poses are points, a drone is not.
 pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
     let index: std::collections::HashMap<&str, usize> = now

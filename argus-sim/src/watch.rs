@@ -72,7 +72,8 @@ impl Watch {
 
     /// Where to hold and which way to look now that the targets are where `now` puts them,
     /// for a drone whose setpoint is at `from`: the configuration carried along with its
-    /// targets as one rigid group ([`Watch::motion`]), its pan turned with them. The drone
+    /// targets as one rigid group (the least-squares rotation of their midpoints about their
+    /// centre, or a lone target's turn), its pan turned with them. The drone
     /// goes there when the straight way from `from` is clear by [`Watch::clearance_m`] at the
     /// lower of the two altitudes; else it holds where it is.
     ///

@@ -1,6 +1,6 @@
 //! # argus-viewer
 //!
-//! The `argus` command-line tool's commands ([`commands`], [`bench`]), as functions that take
+//! The `argus` command-line tool's commands ([`commands`], [`bench`](mod@bench)), as functions that take
 //! parsed arguments and return what to print and the exit code, so they can be tested without
 //! a process, and Argus's recordings: Rerun ([`recording`]) and MCAP ([`mcap`]). The binary
 //! (`src/main.rs`) only parses flags with clap and calls these.
