@@ -265,6 +265,17 @@ mod tests {
         }
     }
 
+    /// Every stop the sorties visit, ascending (a stop visited twice appears twice).
+    fn visited(s: &Sorties) -> Vec<usize> {
+        let mut seen: Vec<usize> = s
+            .sorties
+            .iter()
+            .flat_map(|x| x.route.stops.iter().copied())
+            .collect();
+        seen.sort_unstable();
+        seen
+    }
+
     fn options() -> SolveOptions {
         SolveOptions {
             iterations: 500,
@@ -281,12 +292,7 @@ mod tests {
             // 27 000 J; a battery of 10 000 J needs three or more sorties.
             let p = ring(24, 50.0, 2, Some(10_000.0), objective);
             let s = solve_sorties(&p, 30.0, &options()).unwrap();
-            let mut seen: Vec<usize> = s
-                .sorties
-                .iter()
-                .flat_map(|x| x.route.stops.clone())
-                .collect();
-            seen.sort_unstable();
+            let seen = visited(&s);
             assert_eq!(seen, (0..24).collect::<Vec<_>>(), "{objective:?}");
             assert!(s.flown() >= 3, "{objective:?}: {} sorties", s.flown());
             for x in &s.sorties {
@@ -335,12 +341,7 @@ mod tests {
             let objective = [Objective::MinMax, Objective::MinSum, Objective::Energy][case % 3];
             let p = problem(pts, fleet, objective, 2.0);
             let s = solve_sorties(&p, 20.0, &options()).unwrap();
-            let mut seen: Vec<usize> = s
-                .sorties
-                .iter()
-                .flat_map(|x| x.route.stops.clone())
-                .collect();
-            seen.sort_unstable();
+            let seen = visited(&s);
             assert_eq!(seen, (0..n).collect::<Vec<_>>(), "case {case}");
             for x in &s.sorties {
                 assert!(

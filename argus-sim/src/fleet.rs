@@ -7,8 +7,9 @@ use crate::drone::Phase;
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
+use crate::path::polyline_length;
 use crate::report::{Event, EventKind, Replan, SimReport};
-use crate::surveil::{assign_views, offers, tasks_to, travel};
+use crate::surveil::{assign_views, offers, tasks_to};
 use crate::watch::{Offer, Watch};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
@@ -239,8 +240,13 @@ impl Fleet<'_> {
                 }
             } else {
                 sent += 1;
-                travelled += travel(now, self.setpoints[k].position, offer.position, (k, n))?;
-                self.tasks[k] = tasks_to(now, self.setpoints[k].position, w, (k, n))?;
+                let from = self.setpoints[k].position;
+                self.tasks[k] = tasks_to(now, from, w, (k, n))?;
+                // What it flies: the transit's points, or straight across to the watch.
+                travelled += match &self.tasks[k][0] {
+                    Task::Fly(points) => polyline_length(from, points),
+                    _ => from.distance(offer.position),
+                };
                 self.phase[k] = match self.phase[k] {
                     Phase::Task { .. } => Phase::Task {
                         i: 0,

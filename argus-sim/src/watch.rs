@@ -7,7 +7,8 @@ use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::{DVec2, DVec3};
 
-/// How far a drone shifts from its configuration on its own to follow its targets, m.
+/// A configuration this close to a drone whose way there is one straight leg is left to the
+/// watch itself to reach, without a transit before it ([`crate::surveil::tasks_to`]), m.
 pub const TRACK_RADIUS_M: f64 = 6.0;
 
 /// A configuration a drone holds, and the targets it keeps in view there.
