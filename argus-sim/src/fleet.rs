@@ -3,13 +3,14 @@
 
 use crate::checker::Checker;
 use crate::controller::Setpoint;
+use crate::detour::Detours;
 use crate::drone::Phase;
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
 use crate::path::polyline_length;
 use crate::report::{Event, EventKind, Replan, SimReport};
-use crate::surveil::{assign_views, offers, tasks_to};
+use crate::surveil::{approach_s, assign_views_bounded, offers, tasks_to, DETOUR_CLEARANCE_M};
 use crate::watch::{Offer, Watch};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
@@ -215,13 +216,31 @@ impl Fleet<'_> {
             })
             .collect();
         let speed = o.speed_mps;
-        let picks = assign_views(&all, now.targets.len(), &alive, |k, c| {
-            if in_transit[k] {
-                f64::INFINITY
-            } else {
-                self.setpoints[k].position.distance(all[c].position) / speed
-            }
-        });
+        // The ways round tall obstacles at each altitude a configuration holds.
+        let mut altitudes: Vec<f64> = all.iter().map(|o| o.position.z).collect();
+        altitudes.sort_by(f64::total_cmp);
+        altitudes.dedup();
+        let detours: Vec<Detours> = altitudes
+            .iter()
+            .map(|&z| Detours::new(now, z, DETOUR_CLEARANCE_M))
+            .collect();
+        let from = |k: usize| self.setpoints[k].position;
+        let picks = assign_views_bounded(
+            &all,
+            now.targets.len(),
+            &alive,
+            |k, c| {
+                if in_transit[k] {
+                    f64::INFINITY
+                } else {
+                    from(k).distance(all[c].position) / speed
+                }
+            },
+            |k, c| {
+                approach_s(now, from(k), all[c].position, speed, (k, n), &detours)
+                    .unwrap_or(f64::INFINITY)
+            },
+        );
         let mut assigned = vec![None; n];
         let (mut travelled, mut kept, mut sent) = (0.0, 0, 0);
         for (i, &k) in alive.iter().enumerate() {
@@ -241,7 +260,7 @@ impl Fleet<'_> {
             } else {
                 sent += 1;
                 let from = self.setpoints[k].position;
-                self.tasks[k] = tasks_to(now, from, w, (k, n))?;
+                self.tasks[k] = tasks_to(now, from, w, (k, n), &detours)?;
                 // What it flies: the transit's points, or straight across to the watch.
                 travelled += match &self.tasks[k][0] {
                     Task::Fly(points) => polyline_length(from, points),

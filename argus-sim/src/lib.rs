@@ -50,6 +50,7 @@
 pub mod bound;
 mod checker;
 pub mod controller;
+pub mod detour;
 mod drone;
 pub mod environment;
 mod error;

@@ -1,17 +1,20 @@
 //! Watching moving targets (paper §5 and §8.4). Every `replan_s` the planner runs on where
 //! the targets are now and offers its configurations (its set system); beside them stand the
 //! configurations the drones hold or fly to, carried along with their targets. Drones and
-//! configurations are paired greedily for the coverage they deliver over the next
-//! [`HORIZON_S`] ([`assign_views`]): a configuration counts the targets it adds for the part of
-//! the horizon left once the drone is there, so that transit counts as lost coverage, and a
-//! move costs [`SWITCH_S`] more, so that a drone is not pulled away for a marginal gain. A
-//! target whose drone changes is handed over. Between replans each drone keeps its pose
-//! relative to the group it watches ([`Watch::follow`]): the group's rigid motion carries the
-//! configuration along, and the group's velocity is fed forward.
+//! configurations are paired greedily for the coverage they deliver ([`assign_views`]): a
+//! configuration counts the targets it adds, discounted by how long the drone takes to be
+//! there on the [`HORIZON_S`] over which a configuration keeps its value, so that transit
+//! counts as lost coverage ([`approach_s`]: the legs as flown, round buildings or over them,
+//! and [`SWITCH_S`] for any move but a short one, so that a drone is not pulled away for a
+//! marginal gain). A target whose drone changes is handed over. Between replans each drone
+//! keeps its pose relative to the group it watches ([`Watch::follow`]): carried along with the
+//! group's centre and turned as its members turn, the group's velocity fed forward.
 
+use crate::detour::Detours;
 use crate::error::MissionError;
 use crate::mission::Task;
 use crate::path::{ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M};
+use crate::route::{stop_overhead_s, SETTLE_S};
 use crate::watch::{Offer, Watch, TRACK_RADIUS_M};
 use argus_core::file::SetSystem;
 use argus_core::{PlanError, Scenario};
@@ -152,9 +155,11 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
     chosen
 }
 
-/// How far ahead a replan values coverage, s: a configuration is worth the targets it adds
-/// times the part of the horizon left once the drone is there.
-pub const HORIZON_S: f64 = 15.0;
+/// How long a configuration keeps its value, s, as its targets walk apart: a configuration
+/// reached in `t` seconds is worth the targets it adds times `HORIZON_S · exp(−t / HORIZON_S)`.
+/// Measured on plaza-walk and two walking plazas of other seeds: 10 s covered more than 6 and
+/// 15 s with 5 and 20 drones.
+pub const HORIZON_S: f64 = 10.0;
 
 /// How far ahead a replan plans, s: for where the targets will be, as their observed motion
 /// predicts ([`crate::predict`]), once a drone sent now has settled there.
@@ -166,9 +171,9 @@ pub const LEAD_S: f64 = 1.0;
 pub const SWITCH_S: f64 = 3.0;
 
 /// Configurations for the drones, each drone at most one, chosen greedily to deliver the most
-/// coverage over the next [`HORIZON_S`]: a pair (drone `k`, offer `c`) is worth the targets `c`
-/// adds to those chosen before, each for the horizon less the time `eta(k, c)` it takes `k`
-/// to be there (0 for the offer it holds, its flight plus [`SWITCH_S`] for any other). An
+/// coverage: a pair (drone `k`, offer `c`) is worth the targets `c` adds to those chosen
+/// before times `HORIZON_S · exp(−t / HORIZON_S)`, `t` the time it costs `k` to be there (0
+/// for the offer it holds, `eta(k, c)` for any other, infinite for a pair that cannot be). An
 /// offer held by one drone is for that drone only; none is within [`SPACING_M`] of one chosen
 /// before. Returns, per drone (`drones` of them), the offer chosen for it; drones whose every
 /// move adds nothing get none.
@@ -178,18 +183,31 @@ pub fn assign_views(
     drones: &[usize],
     eta: impl Fn(usize, usize) -> f64,
 ) -> Vec<Option<usize>> {
+    assign_views_bounded(offers, targets, drones, |_, _| 0.0, eta)
+}
+
+/// [`assign_views`] with a lower bound `lower(k, c)` of every `eta(k, c)` (a drone's straight
+/// distance at cruise speed): each pair's `eta` is asked only when its bound makes it the best
+/// pair left (lazy greedy), and the choice is the same as with `eta` alone.
+pub fn assign_views_bounded(
+    offers: &[Offer],
+    targets: usize,
+    drones: &[usize],
+    lower: impl Fn(usize, usize) -> f64,
+    eta: impl Fn(usize, usize) -> f64,
+) -> Vec<Option<usize>> {
     let mut covered = vec![false; targets];
     let mut out: Vec<Option<usize>> = vec![None; drones.len()];
     let mut open = vec![true; offers.len()];
-    // The time each pair's view would start.
-    let start: Vec<Vec<f64>> = drones
+    // The time each pair's view would start, and whether it is exact or a bound.
+    let mut start: Vec<Vec<(f64, bool)>> = drones
         .iter()
         .map(|&k| {
             (0..offers.len())
                 .map(|c| match offers[c].holder {
-                    Some(h) if h == k => 0.0,
-                    Some(_) => f64::INFINITY,
-                    None => eta(k, c) + SWITCH_S,
+                    Some(h) if h == k => (0.0, true),
+                    Some(_) => (f64::INFINITY, true),
+                    None => (lower(k, c), false),
                 })
                 .collect()
         })
@@ -200,18 +218,24 @@ pub fn assign_views(
             if out[i].is_some() {
                 continue;
             }
-            for (c, &t0) in row.iter().enumerate() {
-                let left = HORIZON_S - t0;
-                if left <= 0.0 || !open[c] {
+            for (c, &(t0, _)) in row.iter().enumerate() {
+                if !t0.is_finite() || !open[c] {
                     continue;
                 }
-                let gain = offers[c].covers.iter().filter(|&&t| !covered[t]).count() as f64 * left;
+                let gain = offers[c].covers.iter().filter(|&&t| !covered[t]).count() as f64
+                    * HORIZON_S
+                    * (-t0 / HORIZON_S).exp();
                 if gain > best.map_or(0.0, |b| b.2) {
                     best = Some((i, c, gain));
                 }
             }
         }
         let Some((i, c, _)) = best else { break };
+        if !start[i][c].1 {
+            // A bound: make it exact and look again.
+            start[i][c] = (eta(drones[i], c).max(start[i][c].0), true);
+            continue;
+        }
         open[c] = false;
         let crowded = out
             .iter()
@@ -228,42 +252,132 @@ pub fn assign_views(
     out
 }
 
-/// How far a watch takes its drone straight across at the watch's altitude, m; farther moves
-/// are flown in the drone's cruise layer ([`tasks_to`]).
+/// How far the climb-over way ([`way`]) goes straight across at the higher altitude of its
+/// ends, m; farther it climbs to the drone's cruise layer ([`path`]).
 pub const DIRECT_M: f64 = 12.0;
 
-/// The tasks that take a drone from `from` to `w` and hold it there: straight across when
-/// the way is clear ([`way`]), a climb-over path otherwise.
+/// How far a transit round tall obstacles at the watch's altitude keeps from everything, m
+/// ([`crate::detour`]): the path clearance and as much again for tracking error and the
+/// drones' giving way to each other.
+pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
+
+/// How a drone gets from `from` to a watch at `to`: `None` when the watch itself takes it
+/// there, straight across at the lower of the two altitudes, which is clear by `clearance_m`
+/// (the braking distance: a drone re-tasked on the way stops short of anything); else the
+/// transit's points, ending at `to`: round what stands taller at the watch's altitude
+/// (`detours` of that altitude, [`Detours::between`]), having risen or sunk to it where the
+/// drone is, or, where that finds no way, the climb-over [`way`].
+///
+/// ```
+/// use argus_sim::{detour::Detours, surveil::approach_to};
+/// use glam::DVec3;
+/// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+/// let round = [Detours::new(&s, 4.0, 2.0)];
+/// // In the open, the watch flies there itself.
+/// let (a, b) = (DVec3::new(5.0, 5.0, 4.0), DVec3::new(20.0, 5.0, 4.0));
+/// assert_eq!(approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap(), None);
+/// // building3 stands between (10, 40) and (45, 40): round it at 4 m, not over it.
+/// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
+/// let points = approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap().unwrap();
+/// assert!(points.len() > 1 && points.iter().all(|p| p.z == 4.0));
+/// assert_eq!(*points.last().unwrap(), b);
+/// ```
+pub fn approach_to(
+    now: &Scenario,
+    from: DVec3,
+    to: DVec3,
+    clearance_m: f64,
+    layer: (usize, usize),
+    detours: &[Detours],
+) -> Result<Option<Vec<DVec3>>, MissionError> {
+    // Where the straight way is clear even at the lower end, the watch itself takes the drone
+    // there, to where its targets are by then rather than where they were.
+    let low = from.z.min(to.z);
+    if ceiling_beside(
+        now,
+        from.truncate(),
+        to.truncate(),
+        clearance_m,
+        CLEARANCE_M,
+    )
+    .is_ok_and(|top| top <= low)
+    {
+        return Ok(None);
+    }
+    if let Some(d) = detours.iter().find(|d| (d.z - to.z).abs() < 1e-9) {
+        let (a, b) = (from.truncate(), to.truncate());
+        if d.sees(now, a, a) {
+            if let Some(round) = d.between(now, a, b) {
+                let mut points = Vec::new();
+                if (from.z - to.z).abs() > 1e-9 {
+                    points.push(a.extend(to.z));
+                }
+                points.extend(round.iter().map(|p| p.extend(to.z)));
+                if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
+                    points.clear();
+                }
+                return Ok(Some(points));
+            }
+        }
+    }
+    let mut points = way(now, from, to, layer)?;
+    if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
+        points.clear();
+    }
+    Ok(Some(points))
+}
+
+/// What moving a drone flying at `speed_mps` from `from` to a watch at `to` costs
+/// ([`approach_to`]), s of its coverage: each straight leg at cruise speed and the braking to a
+/// stop at its end ([`stop_overhead_s`]), and [`SWITCH_S`] more unless the watch itself takes
+/// it less than [`TRACK_RADIUS_M`] (it keeps its targets in view on the way).
+pub fn approach_s(
+    now: &Scenario,
+    from: DVec3,
+    to: DVec3,
+    speed_mps: f64,
+    layer: (usize, usize),
+    detours: &[Detours],
+) -> Result<f64, MissionError> {
+    let brake = stop_overhead_s(speed_mps) - SETTLE_S;
+    Ok(
+        match approach_to(
+            now,
+            from,
+            to,
+            Watch::clearance_for(speed_mps),
+            layer,
+            detours,
+        )? {
+            None => {
+                // A few metres' move keeps the targets in view on the way: no switch.
+                let d = from.distance(to);
+                let switch = if d > TRACK_RADIUS_M { SWITCH_S } else { 0.0 };
+                d / speed_mps + brake + switch
+            }
+            Some(points) => {
+                polyline_length(from, &points) / speed_mps
+                    + (points.len() as f64 + 1.0) * brake
+                    + SWITCH_S
+            }
+        },
+    )
+}
+
+/// The tasks that take a drone from `from` to `w` and hold it there ([`approach_to`]): the
+/// watch alone, or a transit before it.
 pub fn tasks_to(
     now: &Scenario,
     from: DVec3,
     w: Watch,
     layer: (usize, usize),
+    detours: &[Detours],
 ) -> Result<Vec<Task>, MissionError> {
-    // Near, where the straight way is clear even at the lower end, the watch itself takes the
-    // drone there, to where its targets are by then rather than where they were; farther, the
-    // drone flies in its own cruise layer, which keeps the transits of two drones apart.
-    let low = from.z.min(w.position.z);
-    if from.distance(w.position) <= DIRECT_M
-        && ceiling_beside(
-            now,
-            from.truncate(),
-            w.position.truncate(),
-            w.clearance_m,
-            CLEARANCE_M,
-        )
-        .is_ok_and(|top| top <= low)
-    {
-        return Ok(vec![Task::Track(Box::new(w))]);
-    }
-    let points = way(now, from, w.position, layer)?;
     let mut tasks = Vec::new();
-    if points.len() > 1
-        || points
-            .first()
-            .is_some_and(|p| p.distance(from) > TRACK_RADIUS_M)
-    {
-        tasks.push(Task::Fly(points));
+    if let Some(points) = approach_to(now, from, w.position, w.clearance_m, layer, detours)? {
+        if !points.is_empty() {
+            tasks.push(Task::Fly(points));
+        }
     }
     tasks.push(Task::Track(Box::new(w)));
     Ok(tasks)
@@ -283,16 +397,6 @@ pub fn way(
         return path(now, a, b, layer);
     }
     Ok(up_across_down(a, b, z))
-}
-
-/// The length of [`way`], m.
-pub fn travel(
-    now: &Scenario,
-    from: DVec3,
-    to: DVec3,
-    layer: (usize, usize),
-) -> Result<f64, MissionError> {
-    Ok(polyline_length(from, &way(now, from, to, layer)?))
 }
 
 #[cfg(test)]
@@ -360,6 +464,26 @@ mod tests {
             choose(&[offer(&[0], None), offer(&[0], None)], 1, 2),
             vec![0]
         );
+    }
+
+    #[test]
+    fn the_lazy_pairing_chooses_as_the_full_one_does() {
+        // Offers on a line, drones elsewhere on it; the time a pair costs is its distance and
+        // a detour that depends on the pair, never less than the distance.
+        let offers: Vec<Offer> = (0..30)
+            .map(|c| Offer {
+                position: DVec3::new(c as f64 * 3.0, 0.0, 4.0),
+                ..offer(&[c % 7, (c * 3) % 11, (c * 5) % 13], (c == 4).then_some(1))
+            })
+            .collect();
+        let drones = [0, 1, 2, 3, 4];
+        let at = |k: usize| DVec3::new(k as f64 * 17.0, 5.0, 4.0);
+        let lower = |k: usize, c: usize| at(k).distance(offers[c].position) / 4.0;
+        let eta = |k: usize, c: usize| lower(k, c) + ((k * 31 + c * 17) % 9) as f64;
+        let full = assign_views(&offers, 13, &drones, eta);
+        assert_eq!(assign_views_bounded(&offers, 13, &drones, lower, eta), full);
+        assert_eq!(full[1], Some(4), "the held offer stays with its drone");
+        assert!(full.iter().flatten().count() >= 4);
     }
 
     #[test]

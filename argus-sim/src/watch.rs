@@ -43,10 +43,9 @@ impl Watch {
         CLEARANCE_M + speed_mps * speed_mps / (2.0 * BRAKE_MPS2)
     }
 
-    /// The targets' rigid motion since the anchors: the rotation about their centre (radians)
-    /// and where the centre is now. Of two or more targets, the rotation that best carries
-    /// their anchored midpoints onto today's (least squares, the 2D Procrustes angle); of one,
-    /// its turn.
+    /// The targets' motion since the anchors: where their centre was and is now, and how far
+    /// they have turned (radians): the mean of their headings' turns (a circular mean), the
+    /// turn that keeps a camera where it was in front of them.
     fn motion(&self, now: &Scenario) -> (DVec2, DVec2, f64) {
         let n = self.targets.len() as f64;
         let was = self.anchors.iter().map(|a| a.0).sum::<DVec2>() / n;
@@ -56,25 +55,25 @@ impl Watch {
             .map(|&t| now.targets[t].midpoint())
             .sum::<DVec2>()
             / n;
-        let (mut dot, mut cross) = (0.0, 0.0);
-        for (&t, a) in self.targets.iter().zip(&self.anchors) {
-            let (u, v) = (a.0 - was, now.targets[t].midpoint() - is);
-            dot += u.dot(v);
-            cross += u.perp_dot(v);
-        }
-        let turn = if self.targets.len() >= 2 && (dot * dot + cross * cross) > 1e-6 {
-            cross.atan2(dot)
+        let turned: DVec2 = self
+            .targets
+            .iter()
+            .zip(&self.anchors)
+            .map(|(&t, a)| DVec2::from_angle(now.targets[t].pose.to_angle() - a.1))
+            .sum();
+        let turn = if turned.length() > 1e-9 {
+            turned.y.atan2(turned.x)
         } else {
-            let t = self.targets[0];
-            normalize_signed(now.targets[t].pose.to_angle() - self.anchors[0].1)
+            0.0
         };
         (was, is, turn)
     }
 
     /// Where to hold and which way to look now that the targets are where `now` puts them,
     /// for a drone whose setpoint is at `from`: the configuration carried along with its
-    /// targets as one rigid group (the least-squares rotation of their midpoints about their
-    /// centre, or a lone target's turn), its pan turned with them. The drone
+    /// targets' centre and turned about it as far as they have turned (the mean of their
+    /// headings' turns), its pan turned with them, so that it stays where it was in front of
+    /// them. The drone
     /// goes there when the straight way from `from` is clear by [`Watch::clearance_m`] at the
     /// lower of the two altitudes; else it holds where it is.
     ///
