@@ -2,8 +2,8 @@
 //! random ways; `datasets/plaza-3d.json` is [`plaza`] with the defaults.
 
 use argus_core::file::{
-    AltitudesSpec, CameraSpec, ObstacleSpec, RandomWalkSpec, ScenarioFile, TargetSpec, TrackSpec,
-    SCENARIO_FORMAT,
+    AltitudesSpec, CameraSpec, FleetSpec, ObstacleSpec, RandomWalkSpec, ScenarioFile, TargetSpec,
+    TrackSpec, SCENARIO_FORMAT,
 };
 use argus_core::geometry::{point_segment_distance, segments_intersect, winding_number, Segment};
 use glam::DVec2;
@@ -34,8 +34,10 @@ pub struct PlazaOptions {
     /// Camera horizontal and vertical angles of view, degrees, and range, metres.
     pub camera: (f64, f64, f64),
     /// When set, every person walks: a random walk at this speed (m/s), turning up to 15°
-    /// a second, facing where they walk, inside the plaza. The people of a group share one
-    /// walk's seed (from `seed` and the group), so that a group strolls together.
+    /// a second, facing where they walk, inside the plaza, for 600 s. The people of a group
+    /// share one walk's seed (from `seed` and the group), so that a group strolls together.
+    /// The file then has altitudes 4–12 m every 4 m (above the walkers' heads) and a fleet of
+    /// 10 drones at 4 m/s waiting 5 m south of the plaza's middle, as `plaza-walk` has.
     pub walk_mps: Option<f64>,
 }
 
@@ -65,6 +67,11 @@ impl Default for PlazaOptions {
 /// let f = plaza(&PlazaOptions { people: 10, ..Default::default() }).unwrap();
 /// assert_eq!(f.targets.len(), 10);
 /// assert!(f.targets.iter().all(|t| t.height == Some(1.8)));
+/// // Walking, with the fleet and altitudes that watch them.
+/// let w = plaza(&PlazaOptions { walk_mps: Some(0.8), ..Default::default() }).unwrap();
+/// assert_eq!(w.tracks.len(), w.targets.len());
+/// assert_eq!(w.fleet.as_ref().map(|f| (f.drones, f.speed_mps)), Some((10, 4.0)));
+/// assert_eq!(w.altitudes.as_ref().map(|a| (a.min, a.max)), Some((4.0, 12.0)));
 /// ```
 pub fn plaza(o: &PlazaOptions) -> Result<ScenarioFile, PlazaError> {
     let (aov, vertical, r_max) = o.camera;
@@ -259,12 +266,28 @@ fn plaza_checked(o: &PlazaOptions) -> Option<ScenarioFile> {
         },
         targets,
         obstacles,
-        fleet: None,
-        altitudes: Some(AltitudesSpec {
-            min: 2.0,
-            max: 20.0,
-            step: 2.0,
-            preferred_altitude: None,
+        // People who walk are watched from above their heads by a fleet waiting south of
+        // the plaza; a plaza standing still is planned over the whole band.
+        fleet: o.walk_mps.map(|_| FleetSpec {
+            depot: [round(o.size * 0.5), -5.0, 0.0],
+            altitude_m: Some(4.0),
+            speed_mps: 4.0,
+            ..FleetSpec::with_drones(10)
+        }),
+        altitudes: Some(if o.walk_mps.is_some() {
+            AltitudesSpec {
+                min: 4.0,
+                max: 12.0,
+                step: 4.0,
+                preferred_altitude: None,
+            }
+        } else {
+            AltitudesSpec {
+                min: 2.0,
+                max: 20.0,
+                step: 2.0,
+                preferred_altitude: None,
+            }
         }),
         tracks,
     })

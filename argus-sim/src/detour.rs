@@ -1,13 +1,15 @@
-//! Ways around what stands taller than a drone's altitude, at that altitude: the shortest
-//! path in a visibility graph whose nodes stand off every corner of the tall obstacles, so
-//! that a watching drone flies round a building instead of climbing over it in its cruise
-//! layer ([`crate::path::path`]).
+//! Ways around what stands taller than an altitude, at that altitude: the shortest path in
+//! a visibility graph whose nodes stand off every corner of the tall obstacles, so that a
+//! watching drone's transit goes round a building in its cruise layer instead of climbing
+//! over it ([`crate::path::path`]).
 
 use crate::path::{ceiling_beside, CLEARANCE_M};
 use argus_core::Scenario;
 use glam::DVec2;
+use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::rc::Rc;
 
 /// The visibility graph of one altitude and clearance.
 #[derive(Debug, Clone)]
@@ -158,6 +160,36 @@ impl Detours {
         }
         way.reverse();
         Some(way)
+    }
+}
+
+/// The graphs of one scene at the altitudes asked for, built once each: the drones' cruise
+/// layers differ.
+#[derive(Debug)]
+pub struct DetourCache<'s> {
+    now: &'s Scenario,
+    clearance_m: f64,
+    graphs: RefCell<Vec<(f64, Rc<Detours>)>>,
+}
+
+impl<'s> DetourCache<'s> {
+    /// No graph yet, of `now` and `clearance_m`.
+    pub fn new(now: &'s Scenario, clearance_m: f64) -> Self {
+        DetourCache {
+            now,
+            clearance_m,
+            graphs: RefCell::new(Vec::new()),
+        }
+    }
+
+    /// The graph at altitude `z`.
+    pub fn at(&self, z: f64) -> Rc<Detours> {
+        if let Some((_, d)) = self.graphs.borrow().iter().find(|(h, _)| *h == z) {
+            return d.clone();
+        }
+        let d = Rc::new(Detours::new(self.now, z, self.clearance_m));
+        self.graphs.borrow_mut().push((z, d.clone()));
+        d
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::checker::Checker;
 use crate::controller::Setpoint;
-use crate::detour::Detours;
+use crate::detour::DetourCache;
 use crate::drone::Phase;
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
@@ -216,14 +216,8 @@ impl Fleet<'_> {
             })
             .collect();
         let speed = o.speed_mps;
-        // The ways round tall obstacles at each altitude a configuration holds.
-        let mut altitudes: Vec<f64> = all.iter().map(|o| o.position.z).collect();
-        altitudes.sort_by(f64::total_cmp);
-        altitudes.dedup();
-        let detours: Vec<Detours> = altitudes
-            .iter()
-            .map(|&z| Detours::new(now, z, DETOUR_CLEARANCE_M))
-            .collect();
+        // The ways round tall obstacles in the drones' cruise layers.
+        let detours = DetourCache::new(now, DETOUR_CLEARANCE_M);
         let from = |k: usize| self.setpoints[k].position;
         let picks = assign_views_bounded(
             &all,

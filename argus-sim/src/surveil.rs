@@ -10,10 +10,12 @@
 //! keeps its pose relative to the group it watches ([`Watch::follow`]): carried along with the
 //! group's centre and turned as its members turn, the group's velocity fed forward.
 
-use crate::detour::Detours;
+use crate::detour::DetourCache;
 use crate::error::MissionError;
 use crate::mission::Task;
-use crate::path::{ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M};
+use crate::path::{
+    ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M, LAYER_M,
+};
 use crate::route::{stop_overhead_s, SETTLE_S};
 use crate::watch::{Offer, Watch, TRACK_RADIUS_M};
 use argus_core::file::SetSystem;
@@ -256,30 +258,33 @@ pub fn assign_views_bounded(
 /// ends, m; farther it climbs to the drone's cruise layer ([`path`]).
 pub const DIRECT_M: f64 = 12.0;
 
-/// How far a transit round tall obstacles at the watch's altitude keeps from everything, m
+/// How far a transit round tall obstacles in a cruise layer keeps from everything, m
 /// ([`crate::detour`]): the path clearance and as much again for tracking error and the
 /// drones' giving way to each other.
 pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 
 /// How a drone gets from `from` to a watch at `to`: `None` when the watch itself takes it
-/// there, straight across at the lower of the two altitudes, which is clear by `clearance_m`
-/// (the braking distance: a drone re-tasked on the way stops short of anything); else the
-/// transit's points, ending at `to`: round what stands taller at the watch's altitude
-/// (`detours` of that altitude, [`Detours::between`]), having risen or sunk to it where the
-/// drone is, or, where that finds no way, the climb-over [`way`].
+/// there, straight across at the lower of the two altitudes, within [`DIRECT_M`] and clear by
+/// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
+/// anything); else the transit's points, ending at `to`: in the drone's own cruise layer (the
+/// lowest of its [`LAYER_M`] layers neither below the lower end nor within [`CLEARANCE_M`] of
+/// the tallest target, so that no two transits share an altitude), round what stands taller there ([`DetourCache`]), rising or sinking to it at
+/// either end; where that finds no way, the climb-over [`way`].
 ///
 /// ```
-/// use argus_sim::{detour::Detours, surveil::approach_to};
+/// use argus_sim::{detour::DetourCache, surveil::approach_to};
 /// use glam::DVec3;
 /// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
-/// let round = [Detours::new(&s, 4.0, 2.0)];
-/// // In the open, the watch flies there itself.
-/// let (a, b) = (DVec3::new(5.0, 5.0, 4.0), DVec3::new(20.0, 5.0, 4.0));
+/// let round = DetourCache::new(&s, 2.0);
+/// // Near and in the open, the watch flies there itself.
+/// let (a, b) = (DVec3::new(5.0, 5.0, 4.0), DVec3::new(15.0, 5.0, 4.0));
 /// assert_eq!(approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap(), None);
-/// // building3 stands between (10, 40) and (45, 40): round it at 4 m, not over it.
+/// // building3 stands between (10, 40) and (45, 40): drone 2 of 3 goes round it in its
+/// // layer at 5 m, not over its roof at 18 m.
 /// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
-/// let points = approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap().unwrap();
-/// assert!(points.len() > 1 && points.iter().all(|p| p.z == 4.0));
+/// let points = approach_to(&s, a, b, 5.0, (2, 3), &round).unwrap().unwrap();
+/// assert!(points.len() > 3);
+/// assert!(points.iter().all(|p| p.z <= 5.0));
 /// assert_eq!(*points.last().unwrap(), b);
 /// ```
 pub fn approach_to(
@@ -288,36 +293,48 @@ pub fn approach_to(
     to: DVec3,
     clearance_m: f64,
     layer: (usize, usize),
-    detours: &[Detours],
+    detours: &DetourCache<'_>,
 ) -> Result<Option<Vec<DVec3>>, MissionError> {
-    // Where the straight way is clear even at the lower end, the watch itself takes the drone
-    // there, to where its targets are by then rather than where they were.
+    // Near, where the straight way is clear even at the lower end, the watch itself takes the
+    // drone there, to where its targets are by then rather than where they were.
     let low = from.z.min(to.z);
-    if ceiling_beside(
-        now,
-        from.truncate(),
-        to.truncate(),
-        clearance_m,
-        CLEARANCE_M,
-    )
-    .is_ok_and(|top| top <= low)
+    if from.distance(to) <= DIRECT_M
+        && ceiling_beside(
+            now,
+            from.truncate(),
+            to.truncate(),
+            clearance_m,
+            CLEARANCE_M,
+        )
+        .is_ok_and(|top| top <= low)
     {
         return Ok(None);
     }
-    if let Some(d) = detours.iter().find(|d| (d.z - to.z).abs() < 1e-9) {
-        let (a, b) = (from.truncate(), to.truncate());
-        if d.sees(now, a, a) {
-            if let Some(round) = d.between(now, a, b) {
-                let mut points = Vec::new();
-                if (from.z - to.z).abs() > 1e-9 {
-                    points.push(a.extend(to.z));
-                }
-                points.extend(round.iter().map(|p| p.extend(to.z)));
-                if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
-                    points.clear();
-                }
-                return Ok(Some(points));
+    // Never lower than the lower end, nor than [`CLEARANCE_M`] above the tallest target: they
+    // walk into the way after it was found clear.
+    let floor = now
+        .targets
+        .iter()
+        .map(|t| t.top() + CLEARANCE_M)
+        .fold(low, f64::max);
+    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
+    let z = (k + ((floor / LAYER_M - k) / n).ceil().max(0.0) * n) * LAYER_M;
+    let d = detours.at(z);
+    let (a, b) = (from.truncate(), to.truncate());
+    if d.sees(now, a, a) && d.sees(now, b, b) {
+        if let Some(round) = d.between(now, a, b) {
+            let mut points: Vec<DVec3> = std::iter::once(a.extend(z))
+                .chain(round.iter().map(|p| p.extend(z)))
+                .chain(std::iter::once(to))
+                .collect();
+            points.dedup_by(|p, q| p.distance(*q) < 1e-9);
+            if points[0].distance(from) < 1e-9 {
+                points.remove(0);
             }
+            if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
+                points.clear();
+            }
+            return Ok(Some(points));
         }
     }
     let mut points = way(now, from, to, layer)?;
@@ -337,7 +354,7 @@ pub fn approach_s(
     to: DVec3,
     speed_mps: f64,
     layer: (usize, usize),
-    detours: &[Detours],
+    detours: &DetourCache<'_>,
 ) -> Result<f64, MissionError> {
     let brake = stop_overhead_s(speed_mps) - SETTLE_S;
     Ok(
@@ -371,7 +388,7 @@ pub fn tasks_to(
     from: DVec3,
     w: Watch,
     layer: (usize, usize),
-    detours: &[Detours],
+    detours: &DetourCache<'_>,
 ) -> Result<Vec<Task>, MissionError> {
     let mut tasks = Vec::new();
     if let Some(points) = approach_to(now, from, w.position, w.clearance_m, layer, detours)? {
