@@ -34,9 +34,10 @@ enum Command {
     /// Plan, route a fleet, and fly it in a physics simulation (rapier3d quadrotors); every
     /// shot is checked with the coverage predicate from the pose the drone actually had.
     /// When the scenario's targets move (`tracks`), the fleet watches them instead: it
-    /// replans every --replan seconds on where they are, hands configurations over to the
-    /// drones with the least travel (Hungarian assignment), tracks locally in between, and
-    /// reports the fraction of targets covered over time.
+    /// replans every --replan seconds on where they will be, pairs drones and configurations
+    /// for the coverage they deliver less what the flight there costs, tracks locally in
+    /// between, and reports the fraction of targets covered over time against a teleporting
+    /// fleet's.
     #[command(
         after_help = "Examples:\n  argus simulate datasets/plaza-3d.json --drones 3 --rrd plaza-sim.rrd\n  argus plan datasets/plaza-3d.json --method slice-exact -o best.plan.json\n  argus simulate datasets/plaza-3d.json --plan best.plan.json --drones 3\n  argus simulate datasets/plaza-walk.json --replan 5 --rrd walk.rrd\n  rerun plaza-sim.rrd"
     )]
