@@ -185,12 +185,13 @@ pub fn assign_views(
     drones: &[usize],
     eta: impl Fn(usize, usize) -> f64,
 ) -> Vec<Option<usize>> {
-    assign_views_bounded(offers, targets, drones, |_, _| 0.0, eta)
+    let start = starts(offers, drones, |k, c| (eta(k, c), true));
+    pair(offers, targets, drones, start, eta)
 }
 
 /// [`assign_views`] with a lower bound `lower(k, c)` of every `eta(k, c)` (a drone's straight
-/// distance at cruise speed): each pair's `eta` is asked only when its bound makes it the best
-/// pair left (lazy greedy), and the choice is the same as with `eta` alone.
+/// distance at cruise speed): a pair's `eta` is asked only when its bound could make it the
+/// best pair left (lazy greedy), and the choice is the same as with `eta` alone.
 pub fn assign_views_bounded(
     offers: &[Offer],
     targets: usize,
@@ -198,44 +199,78 @@ pub fn assign_views_bounded(
     lower: impl Fn(usize, usize) -> f64,
     eta: impl Fn(usize, usize) -> f64,
 ) -> Vec<Option<usize>> {
-    let mut covered = vec![false; targets];
-    let mut out: Vec<Option<usize>> = vec![None; drones.len()];
-    let mut open = vec![true; offers.len()];
-    // The time each pair's view would start, and whether it is exact or a bound.
-    let mut start: Vec<Vec<(f64, bool)>> = drones
+    let start = starts(offers, drones, |k, c| (lower(k, c), false));
+    pair(offers, targets, drones, start, eta)
+}
+
+/// The time each pair's view would start, and whether it is exact or a bound: 0 for the
+/// offer a drone holds, never for another's, `time` else.
+fn starts(
+    offers: &[Offer],
+    drones: &[usize],
+    time: impl Fn(usize, usize) -> (f64, bool),
+) -> Vec<Vec<(f64, bool)>> {
+    drones
         .iter()
         .map(|&k| {
             (0..offers.len())
                 .map(|c| match offers[c].holder {
                     Some(h) if h == k => (0.0, true),
                     Some(_) => (f64::INFINITY, true),
-                    None => (lower(k, c), false),
+                    None => time(k, c),
                 })
                 .collect()
         })
-        .collect();
+        .collect()
+}
+
+/// The greedy pairing of [`assign_views`] from the pairs' start times `start`, those that
+/// are bounds made exact by `eta` when they could be the best.
+fn pair(
+    offers: &[Offer],
+    targets: usize,
+    drones: &[usize],
+    mut start: Vec<Vec<(f64, bool)>>,
+    eta: impl Fn(usize, usize) -> f64,
+) -> Vec<Option<usize>> {
+    let mut covered = vec![false; targets];
+    let mut out: Vec<Option<usize>> = vec![None; drones.len()];
+    let mut open = vec![true; offers.len()];
+    let worth = |n: usize, t0: f64| n as f64 * HORIZON_S * (-t0 / HORIZON_S).exp();
     loop {
+        // The best pair by what is known, the best exact one, and the bounds above it.
         let mut best: Option<(usize, usize, f64)> = None;
+        let mut exact = 0.0;
+        let mut above: Vec<(usize, usize, f64)> = Vec::new();
         for (i, row) in start.iter().enumerate() {
             if out[i].is_some() {
                 continue;
             }
-            for (c, &(t0, _)) in row.iter().enumerate() {
+            for (c, &(t0, known)) in row.iter().enumerate() {
                 if !t0.is_finite() || !open[c] {
                     continue;
                 }
-                let gain = offers[c].covers.iter().filter(|&&t| !covered[t]).count() as f64
-                    * HORIZON_S
-                    * (-t0 / HORIZON_S).exp();
+                let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
+                let gain = worth(adds, t0);
                 if gain > best.map_or(0.0, |b| b.2) {
                     best = Some((i, c, gain));
+                }
+                if known {
+                    exact = f64::max(exact, gain);
+                } else if gain > exact {
+                    above.push((i, c, gain));
                 }
             }
         }
         let Some((i, c, _)) = best else { break };
         if !start[i][c].1 {
-            // A bound: make it exact and look again.
-            start[i][c] = (eta(drones[i], c).max(start[i][c].0), true);
+            // The best is a bound: make exact every bound that could beat the best exact pair,
+            // and look again.
+            for &(j, d, gain) in &above {
+                if gain > exact {
+                    start[j][d] = (eta(drones[j], d).max(start[j][d].0), true);
+                }
+            }
             continue;
         }
         open[c] = false;
