@@ -1,15 +1,20 @@
 //! Replanning latency of a watch: what one replan computes for 50 moving targets — the
 //! planner's configurations on the predicted scene, the offers a drone can hold, and the
-//! pairing of 10 drones with them ([`assign_views`]) — in 2D (50 random targets, BCPF and the
-//! sweep) and in 3D (a walking plaza of 50 people, the slice planner). The pairing alone is
-//! measured beside each, in the same run.
+//! pairing of 10 drones with them ([`assign_views_bounded`], each move priced as flown:
+//! [`approach_s`], round the buildings in the drone's cruise layer) — in 2D (50 random
+//! targets, BCPF and the sweep) and in 3D (a walking plaza of 50 people at the 3 altitudes
+//! `argus generate --plaza --walk` writes, the slice planner). The pairing alone is measured
+//! beside each, in the same run.
 //!
 //! `cargo bench -p argus-sim --bench replan`
 
 use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::generate::{generate, GenerateOptions};
 use argus_core::{file, Scenario};
-use argus_sim::surveil::{assign_views, default_planner, offers};
+use argus_sim::detour::DetourCache;
+use argus_sim::surveil::{
+    approach_s, assign_views_bounded, default_planner, offers, DETOUR_CLEARANCE_M,
+};
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
 
@@ -45,9 +50,16 @@ fn replan(s: &Scenario, altitude: f64) -> Vec<Option<usize>> {
 fn pair(s: &Scenario, all: &[argus_sim::watch::Offer]) -> Vec<Option<usize>> {
     let drones: Vec<usize> = (0..10).collect();
     let at = |k: usize| DVec3::new(5.0 * k as f64, -5.0, 4.0);
-    assign_views(all, s.targets.len(), &drones, |k, c| {
-        at(k).distance(all[c].position) / 4.0
-    })
+    let detours = DetourCache::new(s, DETOUR_CLEARANCE_M);
+    assign_views_bounded(
+        all,
+        s.targets.len(),
+        &drones,
+        |k, c| at(k).distance(all[c].position) / 4.0,
+        |k, c| {
+            approach_s(s, at(k), all[c].position, 4.0, (k, 10), &detours).unwrap_or(f64::INFINITY)
+        },
+    )
 }
 
 fn bench_replan(c: &mut Criterion) {

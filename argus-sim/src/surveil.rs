@@ -30,7 +30,9 @@ pub const HOLD_BONUS: f64 = 1.0;
 /// set system), each of which covers what it says by the coverage predicate.
 pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, PlanError> + Sync;
 
-/// The default planner's configurations: those of BCPF sampling and the angular sweep in 2D,
+/// The default planner's configurations (its set system, which does not depend on how the
+/// plan's cover is then chosen, so the quickest selector, greedy, chooses it): those of BCPF
+/// sampling and the angular sweep in 2D,
 /// on a camera narrowed by [`argus_3d::Margin`]'s default (so that a drone a few centimetres
 /// off still covers what it was sent for; the claims hold for the real camera too), and those
 /// of the slice planner, which has that margin already, in 3D.
@@ -50,14 +52,24 @@ pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, PlanError> + Sync;
 /// }
 /// ```
 pub fn default_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
+    // Only the configurations are wanted, not the plan's cover: greedy picks it fastest.
+    let selector = argus_core::planner::Selector::Greedy;
     if s.is_3d() {
-        argus_3d::plan_with_set_system(s, &argus_3d::Options::default()).map(|(_, sets)| sets)
+        let options = argus_3d::Options {
+            selector,
+            ..Default::default()
+        };
+        argus_3d::plan_with_set_system(s, &options).map(|(_, sets)| sets)
     } else {
         let narrowed = Scenario {
             camera: argus_3d::Margin::default().narrow(&s.camera),
             ..s.clone()
         };
-        let (_, trace) = argus_core::plan_traced(&narrowed, &argus_core::PlanOptions::default())?;
+        let options = argus_core::PlanOptions {
+            selector,
+            ..Default::default()
+        };
+        let (_, trace) = argus_core::plan_traced(&narrowed, &options)?;
         Ok(SetSystem::planar(s, &trace.set_system))
     }
 }
