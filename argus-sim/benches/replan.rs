@@ -13,7 +13,7 @@ use argus_core::generate::{generate, GenerateOptions};
 use argus_core::{file, Scenario};
 use argus_sim::detour::DetourCache;
 use argus_sim::surveil::{
-    approach_s, assign_views_bounded, default_planner, offers, DETOUR_CLEARANCE_M,
+    approach_bound_s, approach_s, assign_views_bounded, default_planner, offers, DETOUR_CLEARANCE_M,
 };
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
@@ -55,7 +55,7 @@ fn pair(s: &Scenario, all: &[argus_sim::watch::Offer]) -> Vec<Option<usize>> {
         all,
         s.targets.len(),
         &drones,
-        |k, c| at(k).distance(all[c].position) / 4.0,
+        |k, c| approach_bound_s(at(k), all[c].position, 4.0),
         |k, c| {
             approach_s(s, at(k), all[c].position, 4.0, (k, 10), &detours).unwrap_or(f64::INFINITY)
         },

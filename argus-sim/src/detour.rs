@@ -7,8 +7,7 @@ use crate::path::{ceiling_beside, CLEARANCE_M};
 use argus_core::Scenario;
 use glam::DVec2;
 use std::cell::RefCell;
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::HashMap;
 use std::rc::Rc;
 
 /// The visibility graph of one altitude and clearance.
@@ -19,8 +18,9 @@ pub struct Detours {
     /// How far every leg keeps from everything that reaches the altitude, m.
     pub clearance_m: f64,
     nodes: Vec<DVec2>,
-    /// Per node, the nodes it sees and how far they are.
-    edges: Vec<Vec<(usize, f64)>>,
+    /// Shortest distances between nodes (row-major), and the node after `i` on the way to `j`.
+    dist: Vec<f64>,
+    next: Vec<usize>,
 }
 
 /// How far beyond the clearance a node stands off its corner, m: so that a leg from corner to
@@ -84,22 +84,46 @@ impl Detours {
             ceiling_beside(now, p, p, clearance_m, CLEARANCE_M).is_ok_and(|top| top <= z)
         };
         nodes.retain(|&p| standing(p));
-        let mut d = Detours {
-            z,
-            clearance_m,
-            edges: vec![Vec::new(); nodes.len()],
-            nodes,
+        // All shortest ways between nodes (Floyd–Warshall: a few dozen nodes).
+        let n = nodes.len();
+        let mut dist = vec![f64::INFINITY; n * n];
+        let mut next = vec![usize::MAX; n * n];
+        let clear = |a: DVec2, b: DVec2| {
+            ceiling_beside(now, a, b, clearance_m, CLEARANCE_M).is_ok_and(|top| top <= z)
         };
-        for i in 0..d.nodes.len() {
-            for j in i + 1..d.nodes.len() {
-                if d.sees(now, d.nodes[i], d.nodes[j]) {
-                    let l = d.nodes[i].distance(d.nodes[j]);
-                    d.edges[i].push((j, l));
-                    d.edges[j].push((i, l));
+        for i in 0..n {
+            dist[i * n + i] = 0.0;
+            next[i * n + i] = i;
+            for j in i + 1..n {
+                if clear(nodes[i], nodes[j]) {
+                    let l = nodes[i].distance(nodes[j]);
+                    (dist[i * n + j], dist[j * n + i]) = (l, l);
+                    (next[i * n + j], next[j * n + i]) = (j, i);
                 }
             }
         }
-        d
+        for k in 0..n {
+            for i in 0..n {
+                let ik = dist[i * n + k];
+                if !ik.is_finite() {
+                    continue;
+                }
+                for j in 0..n {
+                    let via = ik + dist[k * n + j];
+                    if via < dist[i * n + j] {
+                        dist[i * n + j] = via;
+                        next[i * n + j] = next[i * n + k];
+                    }
+                }
+            }
+        }
+        Detours {
+            z,
+            clearance_m,
+            nodes,
+            dist,
+            next,
+        }
     }
 
     /// Whether the straight leg from `a` to `b` keeps the clearance from everything that
@@ -108,68 +132,61 @@ impl Detours {
         ceiling_beside(now, a, b, self.clearance_m, CLEARANCE_M).is_ok_and(|top| top <= self.z)
     }
 
+    /// The nodes a drone at `p` sees, and how far they are.
+    pub fn seen_from(&self, now: &Scenario, p: DVec2) -> Vec<(usize, f64)> {
+        self.nodes
+            .iter()
+            .enumerate()
+            .filter(|&(_, &q)| self.sees(now, p, q))
+            .map(|(i, &q)| (i, p.distance(q)))
+            .collect()
+    }
+
     /// The shortest way from `a` to `b` at the altitude, as the points after `a` (the last is
     /// `b`); `None` when the graph has none (an end too near something tall, or walled in).
     pub fn between(&self, now: &Scenario, a: DVec2, b: DVec2) -> Option<Vec<DVec2>> {
         if self.sees(now, a, b) {
             return Some(vec![b]);
         }
-        // Dijkstra from a over the nodes, b the last node.
+        self.via(&self.seen_from(now, a), &self.seen_from(now, b), b)
+    }
+
+    /// The shortest way on to `b` through the nodes, from an end that sees `from` and to one
+    /// that `to` sees (each node with its distance), when the straight way is not clear.
+    fn via(&self, from: &[(usize, f64)], to: &[(usize, f64)], b: DVec2) -> Option<Vec<DVec2>> {
         let n = self.nodes.len();
-        let to_b: Vec<Option<f64>> = self
-            .nodes
-            .iter()
-            .map(|&p| self.sees(now, p, b).then(|| p.distance(b)))
-            .collect();
-        if to_b.iter().all(Option::is_none) {
-            return None;
-        }
-        let mut dist = vec![f64::INFINITY; n + 1];
-        let mut prev = vec![usize::MAX; n + 1];
-        let mut heap = BinaryHeap::new();
-        for (i, &p) in self.nodes.iter().enumerate() {
-            if self.sees(now, a, p) {
-                dist[i] = a.distance(p);
-                heap.push(Entry(dist[i], i));
-            }
-        }
-        while let Some(Entry(d, i)) = heap.pop() {
-            if i == n {
-                break;
-            }
-            if d > dist[i] {
-                continue;
-            }
-            let onward = self.edges[i].iter().copied().chain(to_b[i].map(|l| (n, l)));
-            for (j, l) in onward {
-                if d + l < dist[j] {
-                    dist[j] = d + l;
-                    prev[j] = i;
-                    heap.push(Entry(dist[j], j));
+        let mut best: Option<(f64, usize, usize)> = None;
+        for &(i, li) in from {
+            for &(j, lj) in to {
+                let l = li + self.dist[i * n + j] + lj;
+                if l.is_finite() && best.is_none_or(|b| l < b.0) {
+                    best = Some((l, i, j));
                 }
             }
         }
-        if !dist[n].is_finite() {
-            return None;
+        let (_, mut i, j) = best?;
+        let mut way = vec![self.nodes[i]];
+        while i != j {
+            i = self.next[i * n + j];
+            way.push(self.nodes[i]);
         }
-        let mut way = vec![b];
-        let mut at = prev[n];
-        while at != usize::MAX {
-            way.push(self.nodes[at]);
-            at = prev[at];
-        }
-        way.reverse();
+        way.push(b);
         Some(way)
     }
 }
 
-/// The graphs of one scene at the altitudes asked for, built once each: the drones' cruise
-/// layers differ.
+/// The nodes a place sees, and how far each is.
+type Seen = Rc<Vec<(usize, f64)>>;
+
+/// The graphs of one scene at the altitudes asked for, built once each (the drones' cruise
+/// layers differ), and what each place a way starts or ends at sees of them, found once each
+/// (the drones and configurations are paired many to many).
 #[derive(Debug)]
 pub struct DetourCache<'s> {
     now: &'s Scenario,
     clearance_m: f64,
     graphs: RefCell<Vec<(f64, Rc<Detours>)>>,
+    seen: RefCell<HashMap<[u64; 3], Seen>>,
 }
 
 impl<'s> DetourCache<'s> {
@@ -179,6 +196,7 @@ impl<'s> DetourCache<'s> {
             now,
             clearance_m,
             graphs: RefCell::new(Vec::new()),
+            seen: RefCell::new(HashMap::new()),
         }
     }
 
@@ -191,22 +209,32 @@ impl<'s> DetourCache<'s> {
         self.graphs.borrow_mut().push((z, d.clone()));
         d
     }
-}
 
-/// A heap entry: distance and node, the nearest first (ties to the lower node).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Entry(f64, usize);
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+    /// [`Detours::between`] at altitude `z`, the ends' views of the graph remembered.
+    ///
+    /// ```
+    /// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+    /// use glam::DVec2;
+    /// let cache = argus_sim::detour::DetourCache::new(&s, 2.0);
+    /// // Round building3, at 4 m, as the graph itself finds it.
+    /// let (a, b) = (DVec2::new(10.0, 40.0), DVec2::new(45.0, 40.0));
+    /// let way = cache.between(4.0, a, b).unwrap();
+    /// assert_eq!(Some(way), cache.at(4.0).between(&s, a, b));
+    /// ```
+    pub fn between(&self, z: f64, a: DVec2, b: DVec2) -> Option<Vec<DVec2>> {
+        let d = self.at(z);
+        if d.sees(self.now, a, b) {
+            return Some(vec![b]);
+        }
+        let seen = |p: DVec2| {
+            let key = [z.to_bits(), p.x.to_bits(), p.y.to_bits()];
+            if let Some(v) = self.seen.borrow().get(&key) {
+                return v.clone();
+            }
+            let v = Rc::new(d.seen_from(self.now, p));
+            self.seen.borrow_mut().insert(key, v.clone());
+            v
+        };
+        d.via(&seen(a), &seen(b), b)
     }
 }

@@ -10,7 +10,9 @@ use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
 use crate::path::polyline_length;
 use crate::report::{Event, EventKind, Replan, SimReport};
-use crate::surveil::{approach_s, assign_views_bounded, offers, tasks_to, DETOUR_CLEARANCE_M};
+use crate::surveil::{
+    approach_bound_s, approach_s, assign_views_bounded, offers, tasks_to, DETOUR_CLEARANCE_M,
+};
 use crate::watch::{Offer, Watch};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;
@@ -227,7 +229,7 @@ impl Fleet<'_> {
                 if in_transit[k] {
                     f64::INFINITY
                 } else {
-                    from(k).distance(all[c].position) / speed
+                    approach_bound_s(from(k), all[c].position, speed)
                 }
             },
             |k, c| {

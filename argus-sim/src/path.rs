@@ -76,7 +76,13 @@ pub fn ceiling_beside(
 ) -> Result<f64, Unclimbable> {
     let clearance = horizontal;
     let way = Segment::new(a, b);
+    // What lies beyond the way's box widened by the clearance is neither near nor across.
+    let (lo, hi) = (a.min(b) - clearance, a.max(b) + clearance);
     let near = |s: &Segment| {
+        let (slo, shi) = (s.a.min(s.b), s.a.max(s.b));
+        if slo.x > hi.x || slo.y > hi.y || shi.x < lo.x || shi.y < lo.y {
+            return false;
+        }
         segments_intersect(&way, s)
             || [
                 point_segment_distance(s.a, &way),

@@ -369,7 +369,7 @@ pub fn approach_to(
     let d = detours.at(z);
     let (a, b) = (from.truncate(), to.truncate());
     if d.sees(now, a, a) && d.sees(now, b, b) {
-        if let Some(round) = d.between(now, a, b) {
+        if let Some(round) = detours.between(z, a, b) {
             let mut points: Vec<DVec3> = std::iter::once(a.extend(z))
                 .chain(round.iter().map(|p| p.extend(z)))
                 .chain(std::iter::once(to))
@@ -426,6 +426,25 @@ pub fn approach_s(
             }
         },
     )
+}
+
+/// A lower bound of [`approach_s`] that needs no look at the scene: the straight way at
+/// `speed_mps`, braking once at its end, and [`SWITCH_S`] for a move of more than
+/// [`TRACK_RADIUS_M`].
+///
+/// ```
+/// use argus_sim::{detour::DetourCache, surveil::{approach_bound_s, approach_s}};
+/// use glam::DVec3;
+/// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+/// let round = DetourCache::new(&s, 2.0);
+/// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
+/// let flown = approach_s(&s, a, b, 4.0, (0, 3), &round).unwrap();
+/// assert!(approach_bound_s(a, b, 4.0) <= flown);
+/// ```
+pub fn approach_bound_s(from: DVec3, to: DVec3, speed_mps: f64) -> f64 {
+    let d = from.distance(to);
+    let switch = if d > TRACK_RADIUS_M { SWITCH_S } else { 0.0 };
+    d / speed_mps + stop_overhead_s(speed_mps) - SETTLE_S + switch
 }
 
 /// The tasks that take a drone from `from` to `w` and hold it there ([`approach_to`]): the
