@@ -95,6 +95,16 @@ pub fn ceiling_beside(
     };
     let mut top: f64 = 0.0;
     for o in &scenario.obstacles {
+        // An obstacle wholly beyond the widened box neither encloses the way nor comes near.
+        let (olo, ohi) = o
+            .points
+            .iter()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(l, h), &p| {
+                (l.min(p), h.max(p))
+            });
+        if olo.x > hi.x || olo.y > hi.y || ohi.x < lo.x || ohi.y < lo.y {
+            continue;
+        }
         let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
         if encloses || o.edges().any(|e| near(&e)) {
             match o.height {

@@ -21,6 +21,7 @@ use crate::watch::{Offer, Watch, TRACK_RADIUS_M};
 use argus_core::file::SetSystem;
 use argus_core::{PlanError, Scenario};
 use glam::DVec3;
+use std::collections::BinaryHeap;
 
 /// How much more the configuration a drone holds or flies to is worth than a new one covering
 /// as many targets not yet covered: a new one must cover `1 + HOLD_BONUS` times as many.
@@ -237,7 +238,10 @@ fn starts(
 }
 
 /// The greedy pairing of [`assign_views`] from the pairs' start times `start`, those that
-/// are bounds made exact by `eta` when they could be the best.
+/// are bounds made exact by `eta` when they come to the top. Lazy greedy (Minoux): the pairs
+/// wait in a heap by the worth last found for them, which only falls as targets are covered
+/// and bounds made exact; a pair at the top whose worth is up to date and exact is the best,
+/// the earliest drone and offer among equals, as a scan of every pair would find it.
 fn pair(
     offers: &[Offer],
     targets: usize,
@@ -248,40 +252,47 @@ fn pair(
     let mut covered = vec![false; targets];
     let mut out: Vec<Option<usize>> = vec![None; drones.len()];
     let mut open = vec![true; offers.len()];
-    let worth = |n: usize, t0: f64| n as f64 * HORIZON_S * (-t0 / HORIZON_S).exp();
-    loop {
-        // The best pair by what is known, the best exact one, and the bounds above it.
-        let mut best: Option<(usize, usize, f64)> = None;
-        let mut exact = 0.0;
-        let mut above: Vec<(usize, usize, f64)> = Vec::new();
-        for (i, row) in start.iter().enumerate() {
-            if out[i].is_some() {
-                continue;
-            }
-            for (c, &(t0, known)) in row.iter().enumerate() {
-                if !t0.is_finite() || !open[c] {
-                    continue;
-                }
-                let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
-                let gain = worth(adds, t0);
-                if gain > best.map_or(0.0, |b| b.2) {
-                    best = Some((i, c, gain));
-                }
-                if known {
-                    exact = f64::max(exact, gain);
-                } else if gain > exact {
-                    above.push((i, c, gain));
-                }
-            }
+    let worth = |covered: &[bool], c: usize, t0: f64| {
+        let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
+        adds as f64 * HORIZON_S * (-t0 / HORIZON_S).exp()
+    };
+    // How many targets were covered when an entry's worth was found.
+    let mut version = 0;
+    let mut heap: BinaryHeap<Pair> = start
+        .iter()
+        .enumerate()
+        .flat_map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .filter(|(_, t0)| t0.0.is_finite())
+                .map(move |(c, t0)| (i, c, t0.0))
+        })
+        .map(|(i, c, t0)| Pair {
+            worth: worth(&covered, c, t0),
+            i,
+            c,
+            version: 0,
+        })
+        .filter(|p| p.worth > 0.0)
+        .collect();
+    while let Some(p) = heap.pop() {
+        let (i, c) = (p.i, p.c);
+        if out[i].is_some() || !open[c] {
+            continue;
         }
-        let Some((i, c, _)) = best else { break };
-        if !start[i][c].1 {
-            // The best is a bound: make exact every bound that could beat the best exact pair,
-            // and look again.
-            for &(j, d, gain) in &above {
-                if gain > exact {
-                    start[j][d] = (eta(drones[j], d).max(start[j][d].0), true);
-                }
+        let (t0, exact) = start[i][c];
+        if p.version != version || !exact {
+            // Out of date, or a bound: find its worth now and put it back.
+            if !exact {
+                start[i][c] = (eta(drones[i], c).max(t0), true);
+            }
+            let w = worth(&covered, c, start[i][c].0);
+            if w > 0.0 && start[i][c].0.is_finite() {
+                heap.push(Pair {
+                    worth: w,
+                    version,
+                    ..p
+                });
             }
             continue;
         }
@@ -294,11 +305,46 @@ fn pair(
             continue;
         }
         for &t in &offers[c].covers {
-            covered[t] = true;
+            if !covered[t] {
+                covered[t] = true;
+                version += 1;
+            }
         }
         out[i] = Some(c);
     }
     out
+}
+
+/// A pair in [`pair`]'s heap: the greatest worth first, then the earliest drone and offer.
+#[derive(Debug, Clone, Copy)]
+struct Pair {
+    worth: f64,
+    i: usize,
+    c: usize,
+    version: usize,
+}
+
+impl PartialEq for Pair {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == std::cmp::Ordering::Equal
+    }
+}
+
+impl Eq for Pair {}
+
+impl Ord for Pair {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.worth
+            .total_cmp(&other.worth)
+            .then(other.i.cmp(&self.i))
+            .then(other.c.cmp(&self.c))
+    }
+}
+
+impl PartialOrd for Pair {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
 }
 
 /// How far the climb-over way ([`way`]) goes straight across at the higher altitude of its
