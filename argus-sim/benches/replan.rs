@@ -11,10 +11,9 @@
 use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::generate::{generate, GenerateOptions};
 use argus_core::{file, Scenario};
+use argus_sim::approach::{approach_bound_s, approach_s, DETOUR_CLEARANCE_M};
 use argus_sim::detour::DetourCache;
-use argus_sim::surveil::{
-    approach_bound_s, approach_s, assign_views_bounded, default_planner, offers, DETOUR_CLEARANCE_M,
-};
+use argus_sim::surveil::{assign_views_bounded, default_planner, offers};
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
 

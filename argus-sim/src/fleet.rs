@@ -1,6 +1,7 @@
 //! The fleet's decisions during a run: re-routing the viewpoints of a drone that fails, and
 //! handing configurations over to the drones at each replan of a watch.
 
+use crate::approach::{approach_bound_s, approach_s, tasks_to, DETOUR_CLEARANCE_M};
 use crate::checker::Checker;
 use crate::controller::Setpoint;
 use crate::detour::DetourCache;
@@ -10,9 +11,7 @@ use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
 use crate::path::polyline_length;
 use crate::report::{Event, EventKind, Replan, SimReport};
-use crate::surveil::{
-    approach_bound_s, approach_s, assign_views_bounded, offers, tasks_to, DETOUR_CLEARANCE_M,
-};
+use crate::surveil::{assign_views_bounded, offers};
 use crate::watch::{Offer, Watch};
 use argus_core::file::{Plan, SetSystem};
 use argus_core::Scenario;

@@ -47,6 +47,7 @@
 //! assert_eq!(report.captures.len(), 1); // the shot, checked from the pose the drone had
 //! ```
 
+pub mod approach;
 pub mod bound;
 mod checker;
 pub mod controller;

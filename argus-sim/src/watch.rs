@@ -8,7 +8,7 @@ use argus_core::Scenario;
 use glam::{DVec2, DVec3};
 
 /// A configuration this close to a drone whose way there is one straight leg is left to the
-/// watch itself to reach, without a transit before it ([`crate::surveil::tasks_to`]), m.
+/// watch itself to reach, without a transit before it ([`crate::approach::tasks_to`]), m.
 pub const TRACK_RADIUS_M: f64 = 6.0;
 
 /// A configuration a drone holds, and the targets it keeps in view there.

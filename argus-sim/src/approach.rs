@@ -1,0 +1,186 @@
+//! How a watching drone gets to a configuration, and what the move costs it
+//! ([`crate::surveil`](mod@crate::surveil)): straight across when near and clear, else a
+//! transit in its own cruise layer, round the buildings there ([`crate::detour`]) or over them.
+
+use crate::detour::DetourCache;
+use crate::error::MissionError;
+use crate::mission::Task;
+use crate::path::{
+    ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M, LAYER_M,
+};
+use crate::route::{stop_overhead_s, SETTLE_S};
+use crate::surveil::SWITCH_S;
+use crate::watch::{Watch, TRACK_RADIUS_M};
+use argus_core::Scenario;
+use glam::DVec3;
+
+/// How far the climb-over way ([`way`]) goes straight across at the higher altitude of its
+/// ends, m; farther it climbs to the drone's cruise layer ([`path`]).
+pub const DIRECT_M: f64 = 12.0;
+
+/// How far a transit round tall obstacles in a cruise layer keeps from everything, m
+/// ([`crate::detour`]): the path clearance and as much again for tracking error and the
+/// drones' giving way to each other.
+pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
+
+/// How a drone gets from `from` to a watch at `to`: `None` when the watch itself takes it
+/// there, straight across at the lower of the two altitudes, within [`DIRECT_M`] and clear by
+/// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
+/// anything); else the transit's points, ending at `to`: in the drone's own cruise layer (the
+/// lowest of its [`LAYER_M`] layers neither below the lower end nor within [`CLEARANCE_M`] of
+/// the tallest target, so that no two transits share an altitude), round what stands taller there ([`DetourCache`]), rising or sinking to it at
+/// either end; where that finds no way, the climb-over [`way`].
+///
+/// ```
+/// use argus_sim::{approach::approach_to, detour::DetourCache};
+/// use glam::DVec3;
+/// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+/// let round = DetourCache::new(&s, 2.0);
+/// // Near and in the open, the watch flies there itself.
+/// let (a, b) = (DVec3::new(5.0, 5.0, 4.0), DVec3::new(15.0, 5.0, 4.0));
+/// assert_eq!(approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap(), None);
+/// // building3 stands between (10, 40) and (45, 40): drone 2 of 3 goes round it in its
+/// // layer at 5 m, not over its roof at 18 m.
+/// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
+/// let points = approach_to(&s, a, b, 5.0, (2, 3), &round).unwrap().unwrap();
+/// assert!(points.len() > 3);
+/// assert!(points.iter().all(|p| p.z <= 5.0));
+/// assert_eq!(*points.last().unwrap(), b);
+/// ```
+pub fn approach_to(
+    now: &Scenario,
+    from: DVec3,
+    to: DVec3,
+    clearance_m: f64,
+    layer: (usize, usize),
+    detours: &DetourCache<'_>,
+) -> Result<Option<Vec<DVec3>>, MissionError> {
+    // Near, where the straight way is clear even at the lower end, the watch itself takes the
+    // drone there, to where its targets are by then rather than where they were.
+    let low = from.z.min(to.z);
+    if from.distance(to) <= DIRECT_M
+        && ceiling_beside(
+            now,
+            from.truncate(),
+            to.truncate(),
+            clearance_m,
+            CLEARANCE_M,
+        )
+        .is_ok_and(|top| top <= low)
+    {
+        return Ok(None);
+    }
+    // Never lower than the lower end, nor than [`CLEARANCE_M`] above the tallest target: they
+    // walk into the way after it was found clear.
+    let floor = now
+        .targets
+        .iter()
+        .map(|t| t.top() + CLEARANCE_M)
+        .fold(low, f64::max);
+    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
+    let z = (k + ((floor / LAYER_M - k) / n).ceil().max(0.0) * n) * LAYER_M;
+    let d = detours.at(z);
+    let (a, b) = (from.truncate(), to.truncate());
+    if d.sees(now, a, a) && d.sees(now, b, b) {
+        if let Some(round) = detours.between(z, a, b) {
+            let mut points: Vec<DVec3> = std::iter::once(a.extend(z))
+                .chain(round.iter().map(|p| p.extend(z)))
+                .chain(std::iter::once(to))
+                .collect();
+            points.dedup_by(|p, q| p.distance(*q) < 1e-9);
+            if points[0].distance(from) < 1e-9 {
+                points.remove(0);
+            }
+            if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
+                points.clear();
+            }
+            return Ok(Some(points));
+        }
+    }
+    let mut points = way(now, from, to, layer)?;
+    if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
+        points.clear();
+    }
+    Ok(Some(points))
+}
+
+/// What moving a drone flying at `speed_mps` from `from` to a watch at `to` costs
+/// ([`approach_to`]), s of its coverage: each straight leg at cruise speed and the braking to a
+/// stop at its end ([`stop_overhead_s`]), and [`SWITCH_S`] more unless the watch itself takes
+/// it less than [`TRACK_RADIUS_M`] (it keeps its targets in view on the way).
+pub fn approach_s(
+    now: &Scenario,
+    from: DVec3,
+    to: DVec3,
+    speed_mps: f64,
+    layer: (usize, usize),
+    detours: &DetourCache<'_>,
+) -> Result<f64, MissionError> {
+    let clearance = Watch::clearance_for(speed_mps);
+    Ok(
+        match approach_to(now, from, to, clearance, layer, detours)? {
+            None => approach_bound_s(from, to, speed_mps),
+            Some(points) => {
+                let brake = stop_overhead_s(speed_mps) - SETTLE_S;
+                polyline_length(from, &points) / speed_mps
+                    + (points.len() as f64 + 1.0) * brake
+                    + SWITCH_S
+            }
+        },
+    )
+}
+
+/// A lower bound of [`approach_s`] that needs no look at the scene: the straight way at
+/// `speed_mps`, braking once at its end, and [`SWITCH_S`] for a move of more than
+/// [`TRACK_RADIUS_M`].
+///
+/// ```
+/// use argus_sim::{detour::DetourCache, approach::{approach_bound_s, approach_s}};
+/// use glam::DVec3;
+/// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+/// let round = DetourCache::new(&s, 2.0);
+/// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
+/// let flown = approach_s(&s, a, b, 4.0, (0, 3), &round).unwrap();
+/// assert!(approach_bound_s(a, b, 4.0) <= flown);
+/// ```
+pub fn approach_bound_s(from: DVec3, to: DVec3, speed_mps: f64) -> f64 {
+    // A few metres' move keeps the targets in view on the way: no switch.
+    let d = from.distance(to);
+    let switch = if d > TRACK_RADIUS_M { SWITCH_S } else { 0.0 };
+    d / speed_mps + stop_overhead_s(speed_mps) - SETTLE_S + switch
+}
+
+/// The tasks that take a drone from `from` to `w` and hold it there ([`approach_to`]): the
+/// watch alone, or a transit before it.
+pub fn tasks_to(
+    now: &Scenario,
+    from: DVec3,
+    w: Watch,
+    layer: (usize, usize),
+    detours: &DetourCache<'_>,
+) -> Result<Vec<Task>, MissionError> {
+    let mut tasks = Vec::new();
+    if let Some(points) = approach_to(now, from, w.position, w.clearance_m, layer, detours)? {
+        if !points.is_empty() {
+            tasks.push(Task::Fly(points));
+        }
+    }
+    tasks.push(Task::Track(Box::new(w)));
+    Ok(tasks)
+}
+
+/// The way from `a` to `b`: straight across when they are within [`DIRECT_M`] and the way is
+/// [`clear`] at the higher of their altitudes (rising or sinking at the lower end), else the
+/// climb-over [`path`] in the drone's cruise layer. Ends at `b`.
+pub fn way(
+    now: &Scenario,
+    a: DVec3,
+    b: DVec3,
+    layer: (usize, usize),
+) -> Result<Vec<DVec3>, MissionError> {
+    let z = a.z.max(b.z);
+    if a.distance(b) > DIRECT_M || !clear(now, a.truncate(), b.truncate(), z) {
+        return path(now, a, b, layer);
+    }
+    Ok(up_across_down(a, b, z))
+}
