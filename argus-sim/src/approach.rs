@@ -28,8 +28,9 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
 /// anything); else the transit's points, ending at `to`: in the drone's own cruise layer (the
 /// lowest of its [`LAYER_M`] layers neither below the lower end nor within [`CLEARANCE_M`] of
-/// the tallest target, so that no two transits share an altitude), round what stands taller there ([`DetourCache`]), rising or sinking to it at
-/// either end; where that finds no way, the climb-over [`way`].
+/// the tallest target, so that no two transits share an altitude), round what stands taller
+/// there ([`DetourCache`]), rising or sinking to it at either end; where that finds no way,
+/// the climb-over [`way`].
 ///
 /// ```
 /// use argus_sim::{approach::approach_to, detour::DetourCache};
