@@ -6,7 +6,7 @@ use crate::detour::DetourCache;
 use crate::error::MissionError;
 use crate::mission::Task;
 use crate::path::{
-    ceiling_beside, clear, path, polyline_length, up_across_down, CLEARANCE_M, LAYER_M,
+    clear, clear_beside, layer_altitude, path, polyline_length, up_across_down, CLEARANCE_M,
 };
 use crate::route::{stop_overhead_s, SETTLE_S};
 use crate::surveil::SWITCH_S;
@@ -27,7 +27,7 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// there, straight across at the lower of the two altitudes, within [`DIRECT_M`] and clear by
 /// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
 /// anything); else the transit's points, ending at `to`: in the drone's own cruise layer (the
-/// lowest of its [`LAYER_M`] layers neither below the lower end nor within [`CLEARANCE_M`] of
+/// lowest of its [`LAYER_M`](crate::path::LAYER_M) layers neither below the lower end nor within [`CLEARANCE_M`] of
 /// the tallest target, so that no two transits share an altitude), round what stands taller
 /// there ([`DetourCache`]), rising or sinking to it at either end; where that finds no way,
 /// the climb-over [`way`].
@@ -58,32 +58,26 @@ pub fn approach_to(
 ) -> Result<Option<Vec<DVec3>>, MissionError> {
     // Near, where the straight way is clear even at the lower end, the watch itself takes the
     // drone there, to where its targets are by then rather than where they were.
-    let low = from.z.min(to.z);
-    if from.distance(to) <= DIRECT_M
-        && ceiling_beside(
-            now,
-            from.truncate(),
-            to.truncate(),
-            clearance_m,
-            CLEARANCE_M,
-        )
-        .is_ok_and(|top| top <= low)
-    {
+    if from.distance(to) <= DIRECT_M && clear_beside(now, from, to, clearance_m) {
         return Ok(None);
     }
-    // Never lower than the lower end, nor than [`CLEARANCE_M`] above the tallest target: they
+    // Never lower than the lower end, nor than CLEARANCE_M above the tallest target: they
     // walk into the way after it was found clear.
     let floor = now
         .targets
         .iter()
         .map(|t| t.top() + CLEARANCE_M)
-        .fold(low, f64::max);
-    let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
-    let z = (k + ((floor / LAYER_M - k) / n).ceil().max(0.0) * n) * LAYER_M;
-    let d = detours.at(z);
+        .fold(from.z.min(to.z), f64::max);
+    let z = layer_altitude(layer, floor);
     let (a, b) = (from.truncate(), to.truncate());
-    if d.sees(now, a, a) && d.sees(now, b, b) {
-        if let Some(round) = detours.between(z, a, b) {
+    let d = detours.at(z);
+    let round = if d.sees(now, a, a) && d.sees(now, b, b) {
+        detours.between(z, a, b)
+    } else {
+        None
+    };
+    let mut points = match round {
+        Some(round) => {
             let mut points: Vec<DVec3> = std::iter::once(a.extend(z))
                 .chain(round.iter().map(|p| p.extend(z)))
                 .chain(std::iter::once(to))
@@ -92,13 +86,11 @@ pub fn approach_to(
             if points[0].distance(from) < 1e-9 {
                 points.remove(0);
             }
-            if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
-                points.clear();
-            }
-            return Ok(Some(points));
+            points
         }
-    }
-    let mut points = way(now, from, to, layer)?;
+        None => way(now, from, to, layer)?,
+    };
+    // One short straight leg is the watch's own to fly.
     if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
         points.clear();
     }

@@ -78,9 +78,9 @@ pub fn ceiling_beside(
     let way = Segment::new(a, b);
     // What lies beyond the way's box widened by the clearance is neither near nor across.
     let (lo, hi) = (a.min(b) - clearance, a.max(b) + clearance);
+    let beyond = |(l, h): (DVec2, DVec2)| l.x > hi.x || l.y > hi.y || h.x < lo.x || h.y < lo.y;
     let near = |s: &Segment| {
-        let (slo, shi) = (s.a.min(s.b), s.a.max(s.b));
-        if slo.x > hi.x || slo.y > hi.y || shi.x < lo.x || shi.y < lo.y {
+        if beyond((s.a.min(s.b), s.a.max(s.b))) {
             return false;
         }
         segments_intersect(&way, s)
@@ -96,13 +96,13 @@ pub fn ceiling_beside(
     let mut top: f64 = 0.0;
     for o in &scenario.obstacles {
         // An obstacle wholly beyond the widened box neither encloses the way nor comes near.
-        let (olo, ohi) = o
+        let bounds = o
             .points
             .iter()
             .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(l, h), &p| {
                 (l.min(p), h.max(p))
             });
-        if olo.x > hi.x || olo.y > hi.y || ohi.x < lo.x || ohi.y < lo.y {
+        if beyond(bounds) {
             continue;
         }
         let encloses = o.closed && [a, b, way.midpoint()].iter().any(|&p| inside(&o.points, p));
@@ -151,9 +151,21 @@ pub fn path_within(
             obstacle: e.obstacle,
         })?
         .max(a.z.max(b.z));
+    Ok(up_across_down(a, b, layer_altitude(layer, top)))
+}
+
+/// The lowest cruise layer of drone `layer.0` of `layer.1` ([`LAYER_M`]) not below `floor`.
+///
+/// ```
+/// // Drone 2 of 3 cruises at 2, 5, 8, … m.
+/// assert_eq!(argus_sim::path::layer_altitude((2, 3), 4.0), 5.0);
+/// assert_eq!(argus_sim::path::layer_altitude((2, 3), 5.0), 5.0);
+/// assert_eq!(argus_sim::path::layer_altitude((2, 3), 0.0), 2.0);
+/// ```
+pub fn layer_altitude(layer: (usize, usize), floor: f64) -> f64 {
     let (k, n) = (layer.0 as f64, layer.1.max(1) as f64);
-    let j = ((top / LAYER_M - k) / n).ceil().max(0.0);
-    Ok(up_across_down(a, b, (k + j * n) * LAYER_M))
+    let j = ((floor / LAYER_M - k) / n).ceil().max(0.0);
+    (k + j * n) * LAYER_M
 }
 
 /// How far a drone flies from `a` to `b`: the length of the climb-over [`path`] of a fleet of
@@ -198,6 +210,25 @@ pub fn up_across_down(a: DVec3, b: DVec3, z: f64) -> Vec<DVec3> {
 
 pub(crate) fn inside(poly: &[DVec2], p: DVec2) -> bool {
     argus_core::geometry::winding_number(poly, p) != 0
+}
+
+/// Whether a drone holding its altitude can move straight from `a` to `b` (3D), starting at
+/// the lower of the two: nothing within `horizontal` metres of the way
+/// ([`ceiling_beside`]) reaches within [`CLEARANCE_M`] of that altitude.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+/// use glam::DVec3;
+/// // Across building3 at 4 m: no; beside the plaza, over open ground: yes.
+/// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 8.0));
+/// assert!(!argus_sim::path::clear_beside(&s, a, b, 5.0));
+/// let (a, b) = (DVec3::new(-10.0, 40.0, 4.0), DVec3::new(-10.0, 60.0, 8.0));
+/// assert!(argus_sim::path::clear_beside(&s, a, b, 5.0));
+/// ```
+pub fn clear_beside(s: &Scenario, a: DVec3, b: DVec3, horizontal: f64) -> bool {
+    let low = a.z.min(b.z);
+    ceiling_beside(s, a.truncate(), b.truncate(), horizontal, CLEARANCE_M)
+        .is_ok_and(|top| top <= low)
 }
 
 /// Whether a drone can move straight from `a` to `b` at altitude `z`: the way's

@@ -1,7 +1,7 @@
 //! What a watching drone holds: a configuration ([`Offer`]) and, once sent there, the targets
 //! it keeps in view as they move ([`Watch`]).
 
-use crate::path::{ceiling_beside, CLEARANCE_M};
+use crate::path::{clear_beside, CLEARANCE_M};
 use crate::setpoint::BRAKE_MPS2;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
@@ -73,9 +73,9 @@ impl Watch {
     /// for a drone whose setpoint is at `from`: the configuration carried along with its
     /// targets' centre and turned about it as far as they have turned (the mean of their
     /// headings' turns), its pan turned with them, so that it stays where it was in front of
-    /// them. The drone
-    /// goes there when the straight way from `from` is clear by [`Watch::clearance_m`] at the
-    /// lower of the two altitudes; else it holds where it is.
+    /// them. The drone goes there when the straight way from `from` is clear by
+    /// [`Watch::clearance_m`] at the lower of the two altitudes ([`clear_beside`]); else it
+    /// holds where it is.
     ///
     /// ```
     /// use argus_sim::watch::Watch;
@@ -100,9 +100,8 @@ impl Watch {
         }
         let (was, is, turn) = self.motion(now);
         let ideal = is + DVec2::from_angle(turn).rotate(self.position.truncate() - was);
-        let low = from.z.min(self.position.z);
-        let ok = ceiling_beside(now, from.truncate(), ideal, self.clearance_m, CLEARANCE_M)
-            .is_ok_and(|top| top <= low);
+        let there = ideal.extend(self.position.z);
+        let ok = clear_beside(now, from, there, self.clearance_m);
         let at = if ok { ideal } else { from.truncate() };
         (
             at.extend(self.position.z),
