@@ -26,8 +26,8 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// How a drone gets from `from` to a watch at `to`: `None` when the watch itself takes it
 /// there, straight across at the lower of the two altitudes, within [`DIRECT_M`] and clear by
 /// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
-/// anything); else the transit's points, ending at `to`: in the drone's own cruise layer (the
-/// lowest of its [`LAYER_M`](crate::path::LAYER_M) layers neither below the lower end nor within [`CLEARANCE_M`] of
+/// anything); else the transit's points, ending at `to`: in the drone's own cruise layer
+/// ([`layer_altitude`]: the lowest neither below the lower end nor within [`CLEARANCE_M`] of
 /// the tallest target, so that no two transits share an altitude), round what stands taller
 /// there ([`DetourCache`]), rising or sinking to it at either end; where that finds no way,
 /// the climb-over [`way`].

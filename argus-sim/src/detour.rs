@@ -45,7 +45,8 @@ impl Detours {
     /// assert_eq!(way.len(), 3); // two corners and the end
     /// // Over it, no detour is needed.
     /// let over = argus_sim::detour::Detours::new(&s, 12.0, 2.0);
-    /// assert_eq!(over.between(&s, DVec2::new(-5.0, 5.0), DVec2::new(15.0, 5.0)).unwrap().len(), 1);
+    /// let straight = over.between(&s, DVec2::new(-5.0, 5.0), DVec2::new(15.0, 5.0));
+    /// assert_eq!(straight.unwrap().len(), 1);
     /// ```
     pub fn new(now: &Scenario, z: f64, clearance_m: f64) -> Detours {
         let off = clearance_m + STAND_OFF_M;

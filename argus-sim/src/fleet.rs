@@ -169,20 +169,19 @@ impl Fleet<'_> {
 
 impl Fleet<'_> {
     /// At time `t`, send the drones still in the run to configurations for the targets where
-    /// `ahead` has them (at time `ahead_t`): at most one each, paired among the replan's
-    /// configurations `sets` and the drones' commitments for the coverage they deliver over
-    /// the horizon ([`assign_views`]). Logs the replan and every handover, a target whose
-    /// drone changes.
+    /// `now` has them (the scene predicted for time `ahead_t`): at most one each, paired among
+    /// the replan's configurations `sets` and the drones' commitments for the coverage they
+    /// deliver ([`assign_views_bounded`], each move priced as flown). Logs the replan and
+    /// every handover, a target whose drone changes.
     pub(crate) fn hand_over(
         &mut self,
         t: f64,
-        ahead: &Scenario,
+        now: &Scenario,
         ahead_t: f64,
         sets: &SetSystem,
         o: &SimOptions,
         report: &mut SimReport,
     ) -> Result<(), MissionError> {
-        let now = ahead;
         let n = self.tasks.len();
         let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
         let checker = Checker::new(now);
@@ -241,7 +240,7 @@ impl Fleet<'_> {
         for (i, &k) in alive.iter().enumerate() {
             let Some(c) = picks[i] else { continue };
             let offer = &all[c];
-            let w = offer.watch(now, ahead_t, Watch::clearance_for(o.speed_mps));
+            let w = offer.watch(now, ahead_t, Watch::clearance_for(speed));
             if offer.holder == Some(k) {
                 // It keeps its commitment: the watch is anchored anew where it is going.
                 kept += 1;

@@ -4,11 +4,12 @@
 //! configurations are paired greedily for the coverage they deliver ([`assign_views`]): a
 //! configuration counts the targets it adds, discounted by how long the drone takes to be
 //! there on the [`HORIZON_S`] over which a configuration keeps its value, so that transit
-//! counts as lost coverage ([`approach_s`](crate::approach::approach_s): the legs as flown, round buildings or over them,
-//! and [`SWITCH_S`] for any move but a short one, so that a drone is not pulled away for a
-//! marginal gain). A target whose drone changes is handed over. Between replans each drone
-//! keeps its pose relative to the group it watches ([`Watch::follow`](crate::watch::Watch::follow)): carried along with the
-//! group's centre and turned as its members turn, the group's velocity fed forward.
+//! counts as lost coverage ([`approach_s`](crate::approach::approach_s): the legs as flown,
+//! round buildings or over them, and [`SWITCH_S`] for any move but a short one, so that a
+//! drone is not pulled away for a marginal gain). A target whose drone changes is handed
+//! over. Between replans each drone keeps its pose relative to the group it watches
+//! ([`Watch::follow`](crate::watch::Watch::follow)): carried along with the group's centre
+//! and turned as its members turn, the group's velocity fed forward.
 
 use crate::path::clear;
 use crate::watch::Offer;
@@ -165,8 +166,8 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
 
 /// How long a configuration keeps its value, s, as its targets walk apart: a configuration
 /// reached in `t` seconds is worth the targets it adds times `HORIZON_S · exp(−t / HORIZON_S)`.
-/// Measured on plaza-walk and two walking plazas of other seeds: 10 s covered more than 6 and
-/// 15 s with 5 and 20 drones.
+/// On plaza-walk and the walking plazas of seeds 2 and 3, 5 and 7 s cover as much as 10 s
+/// within a run's noise, and 15 s less.
 pub const HORIZON_S: f64 = 10.0;
 
 /// How far ahead a replan plans, s: for where the targets will be, as their observed motion
@@ -195,9 +196,10 @@ pub fn assign_views(
     pair(offers, targets, drones, start, eta)
 }
 
-/// [`assign_views`] with a lower bound `lower(k, c)` of every `eta(k, c)` (a drone's straight
-/// distance at cruise speed): a pair's `eta` is asked only when its bound could make it the
-/// best pair left (lazy greedy), and the choice is the same as with `eta` alone.
+/// [`assign_views`] with a lower bound `lower(k, c)` of every `eta(k, c)` (such as
+/// [`approach_bound_s`](crate::approach::approach_bound_s), the straight way): a pair's `eta`
+/// is asked only when its bound could make it the best pair left (lazy greedy), and the
+/// choice is the same as with `eta` alone.
 pub fn assign_views_bounded(
     offers: &[Offer],
     targets: usize,
@@ -344,8 +346,7 @@ impl PartialOrd for Pair {
 mod tests {
     use super::*;
     use argus_core::file::read_scenario;
-    use glam::DVec2;
-    use glam::DVec3;
+    use glam::{DVec2, DVec3};
 
     fn offer(covers: &[usize], holder: Option<usize>) -> Offer {
         Offer {
