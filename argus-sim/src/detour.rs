@@ -3,7 +3,7 @@
 //! watching drone's transit goes round a building in its cruise layer instead of climbing
 //! over it ([`crate::path::path`]).
 
-use crate::path::{ceiling_beside, CLEARANCE_M};
+use crate::path::{clear_beside, CLEARANCE_M};
 use argus_core::Scenario;
 use glam::DVec2;
 use std::cell::RefCell;
@@ -81,17 +81,12 @@ impl Detours {
                 }
             }
         }
-        let standing = |p: DVec2| {
-            ceiling_beside(now, p, p, clearance_m, CLEARANCE_M).is_ok_and(|top| top <= z)
-        };
-        nodes.retain(|&p| standing(p));
+        let clear = |a: DVec2, b: DVec2| clear_beside(now, a.extend(z), b.extend(z), clearance_m);
+        nodes.retain(|&p| clear(p, p));
         // All shortest ways between nodes (Floyd–Warshall: a few dozen nodes).
         let n = nodes.len();
         let mut dist = vec![f64::INFINITY; n * n];
         let mut next = vec![usize::MAX; n * n];
-        let clear = |a: DVec2, b: DVec2| {
-            ceiling_beside(now, a, b, clearance_m, CLEARANCE_M).is_ok_and(|top| top <= z)
-        };
         for i in 0..n {
             dist[i * n + i] = 0.0;
             next[i * n + i] = i;
@@ -128,9 +123,9 @@ impl Detours {
     }
 
     /// Whether the straight leg from `a` to `b` keeps the clearance from everything that
-    /// reaches the altitude.
+    /// reaches the altitude ([`clear_beside`]).
     pub fn sees(&self, now: &Scenario, a: DVec2, b: DVec2) -> bool {
-        ceiling_beside(now, a, b, self.clearance_m, CLEARANCE_M).is_ok_and(|top| top <= self.z)
+        clear_beside(now, a.extend(self.z), b.extend(self.z), self.clearance_m)
     }
 
     /// The nodes a drone at `p` sees, and how far they are.
