@@ -118,6 +118,19 @@ pub struct CoverageSample {
     pub covered: Vec<usize>,
 }
 
+impl CoverageSample {
+    /// The fraction of `targets` targets covered (0 of none).
+    ///
+    /// ```
+    /// let c = argus_sim::CoverageSample { t: 0.0, covered: vec![0, 2] };
+    /// assert_eq!(c.fraction(8), 0.25);
+    /// assert_eq!(c.fraction(0), 2.0); // no targets: counted against one
+    /// ```
+    pub fn fraction(&self, targets: usize) -> f64 {
+        self.covered.len() as f64 / targets.max(1) as f64
+    }
+}
+
 /// One replan of a surveillance run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Replan {
@@ -234,7 +247,7 @@ impl SimReport {
             .coverage
             .iter()
             .filter(|c| c.t >= from && c.t <= to)
-            .map(|c| c.covered.len() as f64 / self.targets.max(1) as f64)
+            .map(|c| c.fraction(self.targets))
             .collect();
         (!inside.is_empty()).then(|| inside.iter().sum::<f64>() / inside.len() as f64)
     }

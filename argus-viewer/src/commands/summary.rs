@@ -43,11 +43,7 @@ pub(crate) fn bound_summary(
     drones: usize,
     until_s: f64,
 ) -> String {
-    let mean = bound
-        .iter()
-        .map(|b| b.covered.len() as f64 / r.targets.max(1) as f64)
-        .sum::<f64>()
-        / bound.len().max(1) as f64;
+    let mean = bound.iter().map(|b| b.fraction(r.targets)).sum::<f64>() / bound.len().max(1) as f64;
     let fleet = r.coverage_fraction(0.0, until_s).unwrap_or(0.0);
     format!(
         "teleport bound ({drones} drones at the best configurations for where the targets are, every {} s): {:.1} % on average; the fleet covers {:.2}× it\n",

@@ -67,12 +67,8 @@ impl Recording {
             rec,
             paths::COVERAGE_BOUND,
             TimeColumn::new_duration_secs(SIM_TIME, bound.iter().map(|b| b.t)),
-            rerun::Scalars::new(
-                bound
-                    .iter()
-                    .map(|b| b.covered.len() as f64 / r.targets.max(1) as f64),
-            )
-            .columns_of_unit_batches(),
+            rerun::Scalars::new(bound.iter().map(|b| b.fraction(r.targets)))
+                .columns_of_unit_batches(),
         )?;
         rec.log_static(
             paths::STATS,
@@ -185,11 +181,7 @@ impl Recording {
                 colors.columns_of_unit_batches(),
             )?;
         }
-        let fraction = rerun::Scalars::new(
-            r.coverage
-                .iter()
-                .map(|c| c.covered.len() as f64 / r.targets.max(1) as f64),
-        );
+        let fraction = rerun::Scalars::new(r.coverage.iter().map(|c| c.fraction(r.targets)));
         send(
             rec,
             paths::COVERAGE,
