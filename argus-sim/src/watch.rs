@@ -73,9 +73,9 @@ impl Watch {
     /// for a drone whose setpoint is at `from`: the configuration carried along with its
     /// targets' centre and turned about it as far as they have turned (the mean of their
     /// headings' turns), its pan turned with them, so that it stays where it was in front of
-    /// them. The drone goes there when the straight way from `from` is clear by
-    /// [`Watch::clearance_m`] at the lower of the two altitudes ([`clear_beside`]); else it
-    /// holds where it is.
+    /// them (a watch whose targets have all left it stays where it is). The drone goes there
+    /// when the straight way from `from` is clear by [`Watch::clearance_m`] at the lower of
+    /// the two altitudes ([`clear_beside`]); else it holds where it is.
     ///
     /// ```
     /// use argus_sim::watch::Watch;
@@ -95,10 +95,12 @@ impl Watch {
     /// assert!((yaw - (-150f64).to_radians()).abs() < 1e-9); // 210°, in (−180°, 180°]
     /// ```
     pub fn follow(&self, now: &Scenario, from: DVec3) -> (DVec3, f64) {
-        if self.targets.is_empty() {
-            return (self.position, self.yaw);
-        }
-        let (was, is, turn) = self.motion(now);
+        // A watch whose targets have all left it stays where it is.
+        let (was, is, turn) = if self.targets.is_empty() {
+            (DVec2::ZERO, DVec2::ZERO, 0.0)
+        } else {
+            self.motion(now)
+        };
         let ideal = is + DVec2::from_angle(turn).rotate(self.position.truncate() - was);
         let there = ideal.extend(self.position.z);
         let ok = clear_beside(now, from, there, self.clearance_m);
@@ -152,6 +154,39 @@ impl Offer {
                 .map(|&t| (now.targets[t].midpoint(), now.targets[t].pose.to_angle()))
                 .collect(),
             targets: self.covers.clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_watch_whose_targets_have_left_holds_unless_its_way_is_clear() {
+        let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
+        // Across building3 at 4 m (as `clear_beside`'s example has it): the drone holds where
+        // it is instead of flying straight through, targets or none.
+        let (from, to) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
+        let w = Watch {
+            position: to,
+            yaw: 0.0,
+            tilt: 0.0,
+            targets: vec![],
+            anchors: vec![],
+            since_s: 0.0,
+            clearance_m: 5.0,
+        };
+        assert_eq!(w.follow(&s, from).0, from);
+        // Beside the plaza, over open ground, it goes.
+        let (from, to) = (DVec3::new(-10.0, 40.0, 4.0), DVec3::new(-10.0, 60.0, 4.0));
+        assert_eq!(w_at(&w, to).follow(&s, from).0, to);
+    }
+
+    fn w_at(w: &Watch, position: DVec3) -> Watch {
+        Watch {
+            position,
+            ..w.clone()
         }
     }
 }
