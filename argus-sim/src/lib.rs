@@ -49,7 +49,7 @@
 
 pub mod approach;
 pub mod bound;
-mod checker;
+pub mod checker;
 pub mod controller;
 pub mod detour;
 mod drone;
@@ -61,6 +61,7 @@ pub mod mission;
 mod options;
 pub mod path;
 pub mod predict;
+pub mod refine;
 mod report;
 pub mod route;
 pub mod setpoint;

@@ -12,9 +12,11 @@ use crate::fleet::Fleet;
 use crate::mission::{homeward, Task};
 use crate::options::SimOptions;
 use crate::predict::Observer;
+use crate::refine::{refine_all, REFINE_MARGIN, REFINE_S};
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
 use crate::setpoint::separate;
 use crate::surveil::{Surveillance, LEAD_S};
+use crate::watch::Watch;
 use crate::world::World;
 use argus_core::file::Plan;
 use argus_core::Scenario;
@@ -205,6 +207,8 @@ struct Run<'a> {
     touching: BTreeSet<(usize, String)>,
     /// Watching: what the fleet has seen of the targets' motion.
     observer: Observer,
+    /// Watching: when the tracking drones next search for better poses ([`refine`]), s.
+    next_refine: f64,
     report: SimReport,
 }
 
@@ -234,6 +238,7 @@ impl<'a> Run<'a> {
             integral: vec![DVec3::ZERO; n],
             touching: BTreeSet::new(),
             observer: Observer::default(),
+            next_refine: 0.0,
             report: SimReport {
                 samples: vec![Vec::new(); n],
                 energy_j: vec![0.0; n],
@@ -332,7 +337,49 @@ impl<'a> Run<'a> {
                 *next += s.replan_s;
             }
         }
+        if !*ended && t >= self.next_refine {
+            self.refine(t);
+            while self.next_refine <= t {
+                self.next_refine += REFINE_S;
+            }
+        }
         Ok(())
+    }
+
+    /// Every tracking drone's watch moved to the best pose near it ([`refine_all`]) for where
+    /// the targets will be in [`REFINE_S`], in drone order, the targets of the watches drones
+    /// fly to left to them.
+    fn refine(&mut self, t: f64) {
+        let seen = self.observer.last_seen().unwrap_or(t);
+        let mut ahead = self.observer.predicted(&self.now, t - seen + REFINE_S);
+        ahead.camera = REFINE_MARGIN.narrow(&ahead.camera);
+        let mut claimed = vec![false; ahead.targets.len()];
+        let mut held: Vec<&mut Watch> = Vec::new();
+        for (tasks, phase) in self.tasks.iter_mut().zip(&self.phase) {
+            let current = match phase {
+                Phase::Task { i, .. } => Some(*i),
+                _ => None,
+            };
+            for (i, task) in tasks.iter_mut().enumerate() {
+                if let Task::Track(w) = task {
+                    if Some(i) == current {
+                        held.push(w.as_mut());
+                    } else {
+                        for &x in &w.targets {
+                            claimed[x] = true;
+                        }
+                    }
+                }
+            }
+        }
+        let reach = self.o.speed_mps * REFINE_S;
+        refine_all(
+            &Checker::new(&ahead),
+            &mut held,
+            &claimed,
+            reach,
+            t + REFINE_S,
+        );
     }
 
     /// Every drone's estimate and true state now, its mission moved on by one step.

@@ -166,9 +166,10 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
 
 /// How long a configuration keeps its value, s, as its targets walk apart: a configuration
 /// reached in `t` seconds is worth the targets it adds times `HORIZON_S · exp(−t / HORIZON_S)`.
-/// On plaza-walk and the walking plazas of seeds 2 and 3, 5 and 7 s cover as much as 10 s
-/// within a run's noise, and 15 s less.
-pub const HORIZON_S: f64 = 10.0;
+/// On plaza-walk and the walking plazas of seeds 2 and 3 (10 and 20 drones, replanning every
+/// 2 s, tracking by [`crate::refine`]), 4 to 7 s cover as much within a run's noise, 3 s and
+/// 10 s about a point less, 20 s eight points less.
+pub const HORIZON_S: f64 = 5.0;
 
 /// How far ahead a replan plans, s: for where the targets will be, as their observed motion
 /// predicts ([`crate::predict`]), once a drone sent now has settled there.

@@ -1,0 +1,79 @@
+//! How fast a watch's configurations lose their targets when no flight is in the way: a fleet
+//! that *teleports* to the best `K` configurations (greedy, as the teleport bound chooses
+//! them) every `R` seconds and, each second between, stays put (`static`), follows its
+//! targets as a formation (`follow`, [`Watch::follow`]) or searches about itself within what a
+//! drone flies in a second (`refine`, [`refine_all`], as the watching drones do). Prints the
+//! mean share of the targets covered over the first 120 s, sampled each second:
+//!
+//! `cargo run --release -p argus-sim --example decay -- datasets/plaza-walk.json 20 10 refine`
+
+use argus_sim::checker::Checker;
+use argus_sim::refine::{refine_all, REFINE_MARGIN, REFINE_S};
+use argus_sim::surveil::{choose, default_planner, offers};
+use argus_sim::watch::Watch;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let usage = "usage: decay SCENARIO K R static|follow|refine";
+    let [_, file, k, r, mode] = args.as_slice() else {
+        return Err(usage.into());
+    };
+    if !["static", "follow", "refine"].contains(&mode.as_str()) {
+        return Err(usage.into());
+    }
+    let s = argus_core::file::read_scenario(file.as_ref())?;
+    let (k, r): (usize, f64) = (k.parse()?, r.parse()?);
+    let speed = s.fleet.as_ref().map_or(4.0, |f| f.speed_mps);
+    let mut now = s.with_tolerance(argus_core::model::PoseTolerance::default());
+    let n = now.targets.len();
+    let (mut watches, mut next, mut sum) = (Vec::<Watch>::new(), 0.0, 0.0);
+    let steps = 120;
+    for step in 0..steps {
+        let t = step as f64;
+        s.place_targets(t, &mut now.targets);
+        let checker = Checker::new(&now);
+        if t >= next {
+            let mut all = offers(&default_planner(&now)?, &now, s.altitudes.min);
+            for o in &mut all {
+                o.covers = checker.covered(o.position, o.yaw, o.tilt);
+            }
+            watches = choose(&all, n, k)
+                .into_iter()
+                .map(|c| all[c].watch(&now, t, 0.0))
+                .collect();
+            next += r;
+        } else if mode == "refine" {
+            let mut narrowed = now.clone();
+            narrowed.camera = REFINE_MARGIN.narrow(&now.camera);
+            let mut held: Vec<&mut Watch> = watches.iter_mut().collect();
+            refine_all(
+                &Checker::new(&narrowed),
+                &mut held,
+                &vec![false; n],
+                speed * REFINE_S,
+                t,
+            );
+        } else if mode == "follow" {
+            for w in &mut watches {
+                (w.position, w.yaw) = w.follow(&now, w.position);
+                w.anchors = w
+                    .targets
+                    .iter()
+                    .map(|&x| (now.targets[x].midpoint(), now.targets[x].pose.to_angle()))
+                    .collect();
+            }
+        }
+        let mut covered = vec![false; n];
+        for w in &watches {
+            for x in checker.covered(w.position, w.yaw, w.tilt) {
+                covered[x] = true;
+            }
+        }
+        sum += covered.iter().filter(|&&c| c).count() as f64 / n as f64;
+    }
+    println!(
+        "{k} drones teleported every {r} s, {mode} between: {:.1} % covered on average",
+        100.0 * sum / steps as f64
+    );
+    Ok(())
+}
