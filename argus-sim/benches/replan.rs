@@ -4,7 +4,8 @@
 //! [`approach_s`], round the buildings in the drone's cruise layer) — in 2D (50 random
 //! targets, BCPF and the sweep) and in 3D (a walking plaza of 50 people at the 3 altitudes
 //! `argus generate --plaza --walk` writes, the slice planner). The pairing alone is measured
-//! beside each, in the same run.
+//! beside each, in the same run, and so is one local search of the 10 drones' watches
+//! ([`refine_all`], what each tracking drone does every second between replans).
 //!
 //! `cargo bench -p argus-sim --bench replan`
 
@@ -12,8 +13,11 @@ use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::generate::{generate, GenerateOptions};
 use argus_core::{file, Scenario};
 use argus_sim::approach::{approach_bound_s, approach_s, DETOUR_CLEARANCE_M};
+use argus_sim::checker::Checker;
 use argus_sim::detour::DetourCache;
-use argus_sim::surveil::{assign_views_bounded, default_planner, offers};
+use argus_sim::refine::{refine_all, REFINE_MARGIN};
+use argus_sim::surveil::{assign_views_bounded, choose, default_planner, offers};
+use argus_sim::watch::Watch;
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
 
@@ -71,6 +75,23 @@ fn bench_replan(c: &mut Criterion) {
         let all = offers(&default_planner(&s).unwrap(), &s, altitude);
         group.bench_function(format!("{name}: pairing alone"), |b| {
             b.iter(|| pair(&s, &all))
+        });
+        let watches: Vec<Watch> = choose(&all, s.targets.len(), 10)
+            .into_iter()
+            .map(|c| all[c].watch(&s, 0.0, Watch::clearance_for(4.0)))
+            .collect();
+        let narrowed = argus_core::Scenario {
+            camera: REFINE_MARGIN.narrow(&s.camera),
+            ..s.clone()
+        };
+        group.bench_function(format!("{name}: local search of 10 watches"), |b| {
+            b.iter(|| {
+                let mut moved = watches.clone();
+                let mut held: Vec<&mut Watch> = moved.iter_mut().collect();
+                let free = vec![false; s.targets.len()];
+                refine_all(&Checker::new(&narrowed), &mut held, &free, 4.0, 1.0);
+                moved
+            })
         });
     }
     group.finish();

@@ -16,7 +16,8 @@
 //!   energy, what the fleet covers over time ([`SimReport`], its [`Event`]s by [`EventKind`]);
 //! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning on the scene
 //!   [`predict`]ed from what the fleet has seen, pairing drones with configurations for the
-//!   coverage they deliver over a horizon, handover, and formation keeping ([`watch`]);
+//!   coverage they deliver over a horizon, handover, and tracking between replans
+//!   ([`watch`], [`refine`]: a local search for the pose that keeps the targets in view);
 //!   [`bound`]: the teleporting fleet a watch is set against.
 //!
 //! The crate knows nothing of rerun: `argus simulate` records what [`SimReport`] holds.

@@ -358,6 +358,8 @@ impl<'a> Run<'a> {
         for (tasks, phase) in self.tasks.iter_mut().zip(&self.phase) {
             let current = match phase {
                 Phase::Task { i, .. } => Some(*i),
+                // A failed or landed drone watches nothing.
+                Phase::Failed | Phase::Done => continue,
                 _ => None,
             };
             for (i, task) in tasks.iter_mut().enumerate() {

@@ -7,9 +7,10 @@
 //! counts as lost coverage ([`approach_s`](crate::approach::approach_s): the legs as flown,
 //! round buildings or over them, and [`SWITCH_S`] for any move but a short one, so that a
 //! drone is not pulled away for a marginal gain). A target whose drone changes is handed
-//! over. Between replans each drone keeps its pose relative to the group it watches
-//! ([`Watch::follow`](crate::watch::Watch::follow)): carried along with the group's centre
-//! and turned as its members turn, the group's velocity fed forward.
+//! over. Between replans each drone moves with the group it watches
+//! ([`Watch::follow`](crate::watch::Watch::follow)), and every second searches for the pose
+//! near it that keeps the most of its targets, and of those no other drone has, in view
+//! ([`crate::refine`]).
 
 use crate::path::clear;
 use crate::watch::Offer;
