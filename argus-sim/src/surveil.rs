@@ -235,15 +235,17 @@ fn starts(
 }
 
 /// The greedy pairing of [`assign_views`] from the pairs' start times `start`, those that
-/// are bounds made exact by `eta` when they come to the top. Lazy greedy (Minoux): the pairs
-/// wait in a heap by the worth last found for them, which only falls as targets are covered
-/// and bounds made exact; a pair at the top whose worth is up to date and exact is the best,
-/// the earliest drone and offer among equals, as a scan of every pair would find it.
+/// are bounds made exact by `eta` when they come to the top. Lazy greedy (Minoux) over the
+/// offers: each offer keeps its drones in order of their start times, and waits in a heap by
+/// the worth last found with its first drone, which only falls as targets are covered, bounds
+/// are made exact and drones are taken; an offer at the top whose worth is up to date and
+/// whose first drone is free and exact is the best pair, the earliest drone and offer among
+/// equals, as a scan of every pair would find it.
 fn pair(
     offers: &[Offer],
     targets: usize,
     drones: &[usize],
-    mut start: Vec<Vec<(f64, bool)>>,
+    start: Vec<Vec<(f64, bool)>>,
     eta: impl Fn(usize, usize) -> f64,
 ) -> Vec<Option<usize>> {
     let mut covered = vec![false; targets];
@@ -253,18 +255,24 @@ fn pair(
         let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
         adds as f64 * HORIZON_S * (-t0 / HORIZON_S).exp()
     };
+    // Per offer, the drones that may take it: (start time, exact, drone), earliest first.
+    let mut queues: Vec<Vec<(f64, bool, usize)>> = (0..offers.len())
+        .map(|c| {
+            let mut q: Vec<(f64, bool, usize)> = (0..drones.len())
+                .filter(|&i| start[i][c].0.is_finite())
+                .map(|i| (start[i][c].0, start[i][c].1, i))
+                .collect();
+            q.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.2.cmp(&b.2)));
+            q
+        })
+        .collect();
     // How many targets were covered when an entry's worth was found.
     let mut version = 0;
-    let mut heap: BinaryHeap<Pair> = start
+    let mut heap: BinaryHeap<Pair> = queues
         .iter()
         .enumerate()
-        .flat_map(|(i, row)| {
-            row.iter()
-                .enumerate()
-                .filter(|(_, t0)| t0.0.is_finite())
-                .map(move |(c, t0)| (i, c, t0.0))
-        })
-        .map(|(i, c, t0)| Pair {
+        .filter_map(|(c, q)| q.first().map(|&(t0, _, i)| (c, t0, i)))
+        .map(|(c, t0, i)| Pair {
             worth: worth(&covered, c, t0),
             i,
             c,
@@ -273,23 +281,36 @@ fn pair(
         .filter(|p| p.worth > 0.0)
         .collect();
     while let Some(p) = heap.pop() {
-        let (i, c) = (p.i, p.c);
-        if out[i].is_some() || !open[c] {
+        let c = p.c;
+        if !open[c] {
             continue;
         }
-        let (t0, exact) = start[i][c];
-        if p.version != version || !exact {
-            // Out of date, or a bound: find its worth now and put it back.
+        let q = &mut queues[c];
+        q.retain(|&(_, _, i)| out[i].is_none());
+        let Some(&(t0, exact, i)) = q.first() else {
+            continue;
+        };
+        if p.version != version || p.i != i || !exact {
+            // Out of date, or a bound: make the first drone's time exact, find the offer's
+            // worth now and put it back.
             if !exact {
-                start[i][c] = (eta(drones[i], c).max(t0), true);
+                let t = eta(drones[i], c).max(t0);
+                q.remove(0);
+                if t.is_finite() {
+                    let at = q.partition_point(|e| (e.0, e.2) < (t, i));
+                    q.insert(at, (t, true, i));
+                }
             }
-            let w = worth(&covered, c, start[i][c].0);
-            if w > 0.0 && start[i][c].0.is_finite() {
-                heap.push(Pair {
-                    worth: w,
-                    version,
-                    ..p
-                });
+            if let Some(&(t0, _, i)) = q.first() {
+                let w = worth(&covered, c, t0);
+                if w > 0.0 {
+                    heap.push(Pair {
+                        worth: w,
+                        i,
+                        c,
+                        version,
+                    });
+                }
             }
             continue;
         }
@@ -312,7 +333,8 @@ fn pair(
     out
 }
 
-/// A pair in [`pair`]'s heap: the greatest worth first, then the earliest drone and offer.
+/// An offer in [`pair`]'s heap with its first drone: the greatest worth first, then the
+/// earliest drone and offer.
 #[derive(Debug, Clone, Copy)]
 struct Pair {
     worth: f64,
@@ -429,6 +451,91 @@ mod tests {
         assert_eq!(assign_views_bounded(&offers, 13, &drones, lower, eta), full);
         assert_eq!(full[1], Some(4), "the held offer stays with its drone");
         assert!(full.iter().flatten().count() >= 4);
+    }
+
+    /// The greedy pairing by a scan of every pair at every step: the best worth, then the
+    /// earliest drone, then the earliest offer; a crowded best offer is dropped.
+    fn scan(
+        offers: &[Offer],
+        targets: usize,
+        drones: &[usize],
+        eta: impl Fn(usize, usize) -> f64,
+    ) -> Vec<Option<usize>> {
+        let mut covered = vec![false; targets];
+        let mut out = vec![None; drones.len()];
+        let mut open = vec![true; offers.len()];
+        loop {
+            let mut best: Option<(f64, usize, usize)> = None;
+            for (i, &k) in drones.iter().enumerate().filter(|&(i, _)| out[i].is_none()) {
+                for c in (0..offers.len()).filter(|&c| open[c]) {
+                    let t0 = match offers[c].holder {
+                        Some(h) if h == k => 0.0,
+                        Some(_) => continue,
+                        None => eta(k, c),
+                    };
+                    let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
+                    let w = adds as f64 * HORIZON_S * (-t0 / HORIZON_S).exp();
+                    if w > 0.0 && best.is_none_or(|(bw, _, _)| w > bw) {
+                        best = Some((w, i, c));
+                    }
+                }
+            }
+            let Some((_, i, c)) = best else { break };
+            open[c] = false;
+            let crowded = out
+                .iter()
+                .flatten()
+                .any(|&d: &usize| offers[d].position.distance(offers[c].position) < SPACING_M);
+            if !crowded {
+                for &t in &offers[c].covers {
+                    covered[t] = true;
+                }
+                out[i] = Some(c);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_pairing_chooses_as_a_scan_of_every_pair_does() {
+        // Scattered offers with overlapping covers, drones with held offers, times with ties
+        // (whole seconds) and impossible pairs: the lazy pairing, with and without bounds,
+        // chooses what the scan does.
+        let hash = |x: usize| (x.wrapping_mul(2654435761) >> 7) % 1000;
+        for seed in 0..40 {
+            let n = 10 + seed % 25;
+            let offers: Vec<Offer> = (0..n)
+                .map(|c| {
+                    let h = hash(seed * 1000 + c);
+                    let covers: Vec<usize> = (0..1 + h % 4).map(|j| (h / 7 + j * 3) % 12).collect();
+                    let mut covers = covers;
+                    covers.sort_unstable();
+                    covers.dedup();
+                    Offer {
+                        position: DVec3::new((h % 40) as f64, (h / 40 % 25) as f64, 4.0),
+                        holder: (h % 11 == 0).then_some(h % 6),
+                        ..offer(&covers, None)
+                    }
+                })
+                .collect();
+            let drones: Vec<usize> = (0..6).collect();
+            let lower = |k: usize, c: usize| (hash(k * 77 + c * 13 + seed) % 12) as f64;
+            let eta = |k: usize, c: usize| {
+                let extra = hash(k * 31 + c * 17 + seed) % 5;
+                if extra == 4 {
+                    f64::INFINITY
+                } else {
+                    lower(k, c) + extra as f64
+                }
+            };
+            let want = scan(&offers, 12, &drones, eta);
+            assert_eq!(assign_views(&offers, 12, &drones, eta), want, "seed {seed}");
+            assert_eq!(
+                assign_views_bounded(&offers, 12, &drones, lower, eta),
+                want,
+                "seed {seed}"
+            );
+        }
     }
 
     #[test]
