@@ -175,3 +175,58 @@ pub fn refine_all(
         (w.position, w.yaw, w.since_s, w.targets) = (position, yaw, t_s, targets);
     }
 }
+
+/// The pans a drone in transit tries, at every 22.5°.
+const LOOK_PANS: usize = 16;
+
+/// The gimbal tilts a drone in transit tries, degrees (negative looks down).
+pub const LOOK_TILTS_DEG: [f64; 5] = [-5.0, -20.0, -35.0, -50.0, -65.0];
+
+/// Where a drone in transit that will be at `at` should look: of the pans at every 22.5° and
+/// the tilts [`LOOK_TILTS_DEG`], the one whose camera covers the most targets not `claimed`
+/// by `checker` (the earliest pan, then tilt, among equals); `None` when none covers any.
+/// Returns the pan, the tilt (radians) and the targets it covers. A transit's way does not
+/// depend on where its camera looks: this only puts its flight time to use.
+///
+/// ```
+/// use argus_sim::{checker::Checker, refine::look};
+/// use glam::DVec3;
+/// let s = argus_core::file::parse_scenario(r#"{"format": "argus-scenario/1",
+///     "camera": {"aov_deg": 60, "r_max": 10},
+///     "targets": [{"id": "t", "a": [0, -0.5], "b": [0, 0.5], "facing": [1, 0]}]}"#,
+///     "s.json", "s").unwrap();
+/// let checker = Checker::new(&s);
+/// // Passing 5 m in front of the target, it looks back at it (the first pan that sees it
+/// // whole, 157.5°); claimed, it does not.
+/// let (pan, _, covers) = look(&checker, DVec3::new(5.0, 0.0, 2.0), &[false]).unwrap();
+/// assert_eq!((pan.to_degrees(), covers), (157.5, vec![0]));
+/// assert!(look(&checker, DVec3::new(5.0, 0.0, 2.0), &[true]).is_none());
+/// ```
+pub fn look(checker: &Checker<'_>, at: DVec3, claimed: &[bool]) -> Option<(f64, f64, Vec<usize>)> {
+    let now = checker.scenario();
+    let range = now.camera.r_max;
+    let near: Vec<usize> = (0..now.targets.len())
+        .filter(|&t| {
+            !claimed[t] && point_segment_distance(at.truncate(), &now.targets[t].segment()) <= range
+        })
+        .collect();
+    if near.is_empty() {
+        return None;
+    }
+    let tilts: &[f64] = if now.is_3d() { &LOOK_TILTS_DEG } else { &[0.0] };
+    let mut best: Option<(f64, f64, Vec<usize>)> = None;
+    for j in 0..LOOK_PANS {
+        let pan = normalize_signed(j as f64 * std::f64::consts::TAU / LOOK_PANS as f64);
+        for tilt in tilts.iter().map(|d| d.to_radians()) {
+            let covers: Vec<usize> = near
+                .iter()
+                .copied()
+                .filter(|&t| checker.covers(at, pan, tilt, t))
+                .collect();
+            if !covers.is_empty() && best.as_ref().is_none_or(|b| covers.len() > b.2.len()) {
+                best = Some((pan, tilt, covers));
+            }
+        }
+    }
+    best
+}

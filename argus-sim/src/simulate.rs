@@ -12,13 +12,14 @@ use crate::fleet::Fleet;
 use crate::mission::{homeward, Task};
 use crate::options::SimOptions;
 use crate::predict::Observer;
-use crate::refine::{refine_all, REFINE_MARGIN, REFINE_S};
+use crate::refine::{look, refine_all, REFINE_MARGIN, REFINE_S};
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
 use crate::setpoint::separate;
 use crate::surveil::{Surveillance, LEAD_S};
 use crate::watch::Watch;
 use crate::world::World;
 use argus_core::file::Plan;
+use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::{DMat3, DQuat, DVec3};
 use std::collections::BTreeSet;
@@ -209,6 +210,8 @@ struct Run<'a> {
     observer: Observer,
     /// Watching: when the tracking drones next search for better poses ([`refine`]), s.
     next_refine: f64,
+    /// Watching: where each drone in transit looks ([`look`]): pan and tilt, radians.
+    looks: Vec<Option<(f64, f64)>>,
     report: SimReport,
 }
 
@@ -239,6 +242,7 @@ impl<'a> Run<'a> {
             touching: BTreeSet::new(),
             observer: Observer::default(),
             next_refine: 0.0,
+            looks: vec![None; n],
             report: SimReport {
                 samples: vec![Vec::new(); n],
                 energy_j: vec![0.0; n],
@@ -375,13 +379,33 @@ impl<'a> Run<'a> {
             }
         }
         let reach = self.o.speed_mps * REFINE_S;
-        refine_all(
-            &Checker::new(&ahead),
-            &mut held,
-            &claimed,
-            reach,
-            t + REFINE_S,
-        );
+        let checker = Checker::new(&ahead);
+        refine_all(&checker, &mut held, &claimed, reach, t + REFINE_S);
+        // The drones in transit look at what no watch has, from where they will be.
+        for w in &held {
+            for &x in &w.targets {
+                claimed[x] = true;
+            }
+        }
+        for k in 0..self.drones() {
+            let transit = match self.phase[k] {
+                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
+                _ => false,
+            };
+            self.looks[k] = None;
+            if !transit {
+                continue;
+            }
+            let sp = &self.setpoints[k];
+            if let Some((pan, tilt, covers)) =
+                look(&checker, sp.position + sp.velocity * REFINE_S, &claimed)
+            {
+                for x in covers {
+                    claimed[x] = true;
+                }
+                self.looks[k] = Some((pan, tilt));
+            }
+        }
     }
 
     /// Every drone's estimate and true state now, its mission moved on by one step.
@@ -432,6 +456,18 @@ impl<'a> Run<'a> {
                 &moment,
                 &mut self.report,
             );
+            // A drone in transit turns its camera to where it looks, at the yaw rate.
+            let transit = match self.phase[k] {
+                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
+                _ => false,
+            };
+            if let Some((pan, tilt)) = self.looks[k].filter(|_| transit) {
+                let sp = &mut self.setpoints[k];
+                let turn = normalize_signed(pan - sp.yaw);
+                let most = self.o.yaw_rate * self.dt;
+                sp.yaw = normalize_signed(sp.yaw + turn.clamp(-most, most));
+                self.tilt[k] = tilt;
+            }
             states[k] = Some(state);
             truth[k] = Some(actual);
         }
