@@ -107,6 +107,14 @@ pub(crate) fn motors_on(phase: &Phase, tasks: &[Task]) -> bool {
     }
 }
 
+/// Whether a drone in `phase` with these `tasks` is on a transit ([`Task::Fly`]).
+pub(crate) fn in_transit(phase: &Phase, tasks: &[Task]) -> bool {
+    match phase {
+        Phase::Task { i, .. } => matches!(tasks.get(*i), Some(Task::Fly(_))),
+        _ => false,
+    }
+}
+
 /// Move drone `m.k`'s mission on by one step: pick the setpoint, detect arrival, capture.
 pub(crate) fn advance(
     tasks: &[Task],

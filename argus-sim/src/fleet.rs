@@ -5,7 +5,7 @@ use crate::approach::{approach_bound_s, approach_s, tasks_to, DETOUR_CLEARANCE_M
 use crate::checker::Checker;
 use crate::controller::Setpoint;
 use crate::detour::DetourCache;
-use crate::drone::Phase;
+use crate::drone::{in_transit, Phase};
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
@@ -210,10 +210,7 @@ impl Fleet<'_> {
         // A drone on its way along a climb-over path keeps going: re-tasked at speed beside
         // a roof or a wall it could not stop on its new way in time.
         let in_transit: Vec<bool> = (0..n)
-            .map(|k| match self.phase[k] {
-                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
-                _ => false,
-            })
+            .map(|k| in_transit(&self.phase[k], &self.tasks[k]))
             .collect();
         let speed = o.speed_mps;
         // The ways round tall obstacles in the drones' cruise layers.

@@ -3,7 +3,8 @@
 //! way, and takes the one that covers the most of its targets where they will be by the time
 //! it is there — by the coverage predicate, not by carrying the configuration along with the
 //! group (which keeps what the configuration covered only while the targets keep their
-//! formation).
+//! formation). A drone in transit, whose way is fixed, turns its camera to the targets no watch
+//! has ([`look`]).
 
 use crate::checker::Checker;
 use crate::path::clear_beside;

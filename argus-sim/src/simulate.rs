@@ -5,7 +5,7 @@
 
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
-use crate::drone::{advance, motors_on, Moment, Phase, Truth};
+use crate::drone::{advance, in_transit, motors_on, Moment, Phase, Truth};
 use crate::environment::Disturbances;
 use crate::error::MissionError;
 use crate::fleet::Fleet;
@@ -352,7 +352,8 @@ impl<'a> Run<'a> {
 
     /// Every tracking drone's watch moved to the best pose near it ([`refine_all`]) for where
     /// the targets will be in [`REFINE_S`], in drone order, the targets of the watches drones
-    /// fly to left to them.
+    /// fly to left to them; then where each drone in transit looks ([`look`]), at what no
+    /// watch has.
     fn refine(&mut self, t: f64) {
         let seen = self.observer.last_seen().unwrap_or(t);
         let mut ahead = self.observer.predicted(&self.now, t - seen + REFINE_S);
@@ -388,12 +389,8 @@ impl<'a> Run<'a> {
             }
         }
         for k in 0..self.drones() {
-            let transit = match self.phase[k] {
-                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
-                _ => false,
-            };
             self.looks[k] = None;
-            if !transit {
+            if !in_transit(&self.phase[k], &self.tasks[k]) {
                 continue;
             }
             let sp = &self.setpoints[k];
@@ -457,10 +454,7 @@ impl<'a> Run<'a> {
                 &mut self.report,
             );
             // A drone in transit turns its camera to where it looks, at the yaw rate.
-            let transit = match self.phase[k] {
-                Phase::Task { i, .. } => matches!(self.tasks[k].get(i), Some(Task::Fly(_))),
-                _ => false,
-            };
+            let transit = in_transit(&self.phase[k], &self.tasks[k]);
             if let Some((pan, tilt)) = self.looks[k].filter(|_| transit) {
                 let sp = &mut self.setpoints[k];
                 let turn = normalize_signed(pan - sp.yaw);
