@@ -164,6 +164,9 @@ pub struct SimReport {
     pub completed: bool,
     /// What the fleet covered, [`SimOptions::coverage_hz`](crate::SimOptions::coverage_hz) times a second.
     pub coverage: Vec<CoverageSample>,
+    /// At each of [`SimReport::coverage`]'s samples: how many drones were airborne, and how
+    /// many of those on a transit ([`Task::Fly`](crate::mission::Task::Fly)).
+    pub flying: Vec<(usize, usize)>,
     /// Number of targets.
     pub targets: usize,
     /// Surveillance runs: every replan, in time order.
@@ -250,6 +253,27 @@ impl SimReport {
             .map(|c| c.fraction(self.targets))
             .collect();
         (!inside.is_empty()).then(|| inside.iter().sum::<f64>() / inside.len() as f64)
+    }
+
+    /// The share of the airborne drone-time spent on transits at the samples in `[from, to]`;
+    /// `None` when no drone was airborne there.
+    ///
+    /// ```
+    /// # use argus_sim::{CoverageSample, SimReport};
+    /// let mut r = SimReport::default();
+    /// r.coverage = (0..3).map(|t| CoverageSample { t: t as f64, covered: vec![] }).collect();
+    /// r.flying = vec![(0, 0), (4, 3), (4, 1)];
+    /// assert_eq!(r.transit_share(0.0, 2.0), Some(0.5));
+    /// assert_eq!(r.transit_share(0.0, 0.0), None);
+    /// ```
+    pub fn transit_share(&self, from: f64, to: f64) -> Option<f64> {
+        let (airborne, transit) = self
+            .coverage
+            .iter()
+            .zip(&self.flying)
+            .filter(|(c, _)| c.t >= from && c.t <= to)
+            .fold((0, 0), |(a, f), (_, &(x, y))| (a + x, f + y));
+        (airborne > 0).then(|| transit as f64 / airborne as f64)
     }
 
     /// Time of the first sample at which every drone sent out at the first replan had

@@ -564,6 +564,11 @@ impl<'a> Run<'a> {
         covered.sort_unstable();
         covered.dedup();
         self.report.coverage.push(CoverageSample { t, covered });
+        let transit = (0..self.drones())
+            .filter(|&k| airborne[k].is_some() && in_transit(&self.phase[k], &self.tasks[k]))
+            .count();
+        let flying = airborne.iter().flatten().count();
+        self.report.flying.push((flying, transit));
     }
 
     /// Log every new contact of a drone with something other than the ground.

@@ -125,6 +125,15 @@ fn walking_targets_are_followed_handed_over_and_the_run_is_deterministic() {
         .coverage
         .iter()
         .all(|c| c.covered.iter().all(|&t| t < s.targets.len())));
+    // Every coverage sample says how many drones flew and how many of them were on a
+    // transit: all three fly out from the depot at first, and not all of the time after.
+    assert_eq!(r.flying.len(), r.coverage.len());
+    assert!(r
+        .flying
+        .iter()
+        .all(|&(airborne, transit)| transit <= airborne && airborne <= 3));
+    let share = r.transit_share(0.0, 60.0).unwrap();
+    assert!(share > 0.0 && share < 1.0, "{share}");
     let again = watch(&s, 3, 5.0, 60.0, &o);
     assert_eq!(r, again);
 }

@@ -29,8 +29,9 @@ pub(crate) fn watch_summary(r: &SimReport, until_s: f64, wall_s: f64) -> String 
         .filter(|e| e.kind == EventKind::Handover)
         .count();
     text.push_str(&format!(
-        "replans: {}; handovers: {handovers}\n",
-        r.replans.len()
+        "replans: {}; handovers: {handovers}; drone-time in transit: {} of the airborne time over the watch\n",
+        r.replans.len(),
+        percent(r.transit_share(0.0, until_s))
     ));
     text
 }
