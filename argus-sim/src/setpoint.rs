@@ -16,7 +16,9 @@ pub const LOOKAHEAD_S: f64 = 0.5;
 /// faster than this, m/s.
 pub const CLOSING_MPS: f64 = 0.5;
 
-/// Keep flying drones apart: where two drones conflict — their positions extrapolated
+/// Keep flying drones apart. A drone closing on another at its altitude faster than
+/// [`CLOSING_MPS`] that could not stop [`SEPARATION_M`] short of it (a quarter second, then
+/// [`BRAKE_MPS2`]) brakes where it is. Where two drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to
 /// [`SEPARATION_M`] from the other, away from it (or along a turn of that when the way is not
@@ -45,6 +47,31 @@ pub(crate) fn separate(
     let close = |a: DVec3, b: DVec3| {
         a.truncate().distance(b.truncate()) < separation && (a.z - b.z).abs() < separation
     };
+    // A drone closing on another at its altitude faster than CLOSING_MPS brakes where it is
+    // once it could not stop short of SEPARATION_M from it otherwise: stepping aside comes
+    // too late for a drone that arrives at cruise speed.
+    let mut braking = vec![false; setpoints.len()];
+    for k in 0..setpoints.len() {
+        for j in (0..setpoints.len()).filter(|&j| j != k && flying[j] && flying[k]) {
+            let (Some((pk, vk)), Some((pj, _))) = (motion[k], motion[j]) else {
+                continue;
+            };
+            let to = (pj - pk).truncate();
+            let closing = vk.truncate().dot(to.normalize_or_zero());
+            if (pj.z - pk.z).abs() < separation
+                && closing > CLOSING_MPS
+                && to.length() - stopping_m(closing) < separation
+            {
+                braking[k] = true;
+            }
+        }
+    }
+    for k in (0..setpoints.len()).filter(|&k| braking[k]) {
+        if let Some((pk, _)) = motion[k] {
+            setpoints[k].position = pk;
+            setpoints[k].velocity = DVec3::ZERO;
+        }
+    }
     for k in 0..setpoints.len() {
         let Some(here) = positions[k].filter(|_| flying[k]) else {
             continue;
@@ -113,6 +140,12 @@ pub(crate) fn separate(
             setpoints[k].velocity = DVec3::ZERO;
         }
     }
+}
+
+/// How far a drone closing at `closing_mps` goes before it stops, m: a quarter second to
+/// react, then braking at [`BRAKE_MPS2`].
+fn stopping_m(closing_mps: f64) -> f64 {
+    closing_mps * 0.25 + closing_mps * closing_mps / (2.0 * BRAKE_MPS2)
 }
 
 /// How close a flying drone may come to one on the ground, horizontally and vertically, m:
@@ -193,5 +226,35 @@ mod tests {
         ];
         separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
         assert_eq!(setpoints[0].position, DVec3::new(-10.0, 0.0, 4.0));
+    }
+
+    #[test]
+    fn a_drone_closing_at_cruise_speed_brakes_before_it_is_too_late_to() {
+        // d1 flies at 4 m/s straight at d0, which hovers 5 m ahead at its altitude: it cannot
+        // stop within 3.8 m (a quarter second and 4 m at 2 m/s²), so it brakes now, though the
+        // look-ahead positions are still 3 m apart. d0 is left alone.
+        let mut setpoints = [at(0.0, 0.0), at(-4.0, 4.0)];
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
+            Some((DVec3::new(-5.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
+        ];
+        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+        assert_eq!(setpoints[1].position, DVec3::new(-5.0, 0.0, 4.0));
+        assert_eq!(setpoints[1].velocity, DVec3::ZERO);
+        assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0));
+        // 10 m away, or 3 m below it, it flies on.
+        for from in [DVec3::new(-10.0, 0.0, 4.0), DVec3::new(-5.0, 0.0, 1.0)] {
+            let mut setpoints = [at(0.0, 0.0), at(10.0, 4.0)];
+            let motion = [
+                Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
+                Some((from, DVec3::new(4.0, 0.0, 0.0))),
+            ];
+            separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+            assert_eq!(
+                setpoints[1].position,
+                DVec3::new(10.0, 0.0, 4.0),
+                "from {from}"
+            );
+        }
     }
 }
