@@ -50,24 +50,22 @@ pub(crate) fn separate(
     // A drone closing on another at its altitude faster than CLOSING_MPS brakes where it is
     // once it could not stop short of SEPARATION_M from it otherwise: stepping aside comes
     // too late for a drone that arrives at cruise speed.
-    let mut braking = vec![false; setpoints.len()];
-    for k in 0..setpoints.len() {
-        for j in (0..setpoints.len()).filter(|&j| j != k && flying[j] && flying[k]) {
-            let (Some((pk, vk)), Some((pj, _))) = (motion[k], motion[j]) else {
-                continue;
-            };
+    for k in (0..setpoints.len()).filter(|&k| flying[k]) {
+        let Some((pk, vk)) = motion[k] else {
+            continue;
+        };
+        let too_close = |&(pj, _): &(DVec3, DVec3)| {
             let to = (pj - pk).truncate();
             let closing = vk.truncate().dot(to.normalize_or_zero());
-            if (pj.z - pk.z).abs() < separation
+            (pj.z - pk.z).abs() < separation
                 && closing > CLOSING_MPS
                 && to.length() - stopping_m(closing) < separation
-            {
-                braking[k] = true;
-            }
-        }
-    }
-    for k in (0..setpoints.len()).filter(|&k| braking[k]) {
-        if let Some((pk, _)) = motion[k] {
+        };
+        let brakes = (0..setpoints.len())
+            .filter(|&j| j != k && flying[j])
+            .filter_map(|j| motion[j])
+            .any(|m| too_close(&m));
+        if brakes {
             setpoints[k].position = pk;
             setpoints[k].velocity = DVec3::ZERO;
         }

@@ -180,13 +180,7 @@ mod tests {
         assert_eq!(w.follow(&s, from).0, from);
         // Beside the plaza, over open ground, it goes.
         let (from, to) = (DVec3::new(-10.0, 40.0, 4.0), DVec3::new(-10.0, 60.0, 4.0));
-        assert_eq!(w_at(&w, to).follow(&s, from).0, to);
-    }
-
-    fn w_at(w: &Watch, position: DVec3) -> Watch {
-        Watch {
-            position,
-            ..w.clone()
-        }
+        let w = Watch { position: to, ..w };
+        assert_eq!(w.follow(&s, from).0, to);
     }
 }
