@@ -21,8 +21,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`BRAKE_MPS2`]) brakes where it is. Where two drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to
-/// [`SEPARATION_M`] from the other, away from it (or along a turn of that when the way is not
-/// [`crate::surveil::clear`]), else upwards, and held there, while the other brakes where it is
+/// [`SEPARATION_M`] from one it conflicts with, away from it or along a turn of that, to the
+/// first such place whose way is [`crate::surveil::clear`] and that conflicts with no other
+/// flying drone (a drone squeezed between two is not pushed from one into the other), else
+/// upwards, and held there, while each drone of the lower index brakes where it is
 /// if it closes on the first faster than [`CLOSING_MPS`]; their tasks move the setpoints on
 /// once the conflict is over. Cruise layers keep
 /// transits apart already; this catches what they do not: slides and tracking at a shared
@@ -74,36 +76,47 @@ pub(crate) fn separate(
         let Some(here) = positions[k].filter(|_| flying[k]) else {
             continue;
         };
-        for j in 0..k {
-            let Some(there) = positions[j].filter(|_| flying[j]) else {
-                continue;
-            };
-            let (a, b) = (setpoints[j].position, setpoints[k].position);
-            if !close(here, there) && !close(a, b) {
-                continue;
-            }
+        let others = |j: usize| positions[j].filter(|_| j != k && flying[j]);
+        let conflicts: Vec<usize> = (0..k)
+            .filter(|&j| {
+                others(j).is_some_and(|there| {
+                    close(here, there) || close(setpoints[j].position, setpoints[k].position)
+                })
+            })
+            .collect();
+        if conflicts.is_empty() {
+            continue;
+        }
+        // Aside from each drone it conflicts with in turn, away from it (or along a turn of
+        // that), to the first place clear of the scene and SEPARATION_M from every other
+        // flying drone; else upwards.
+        let free = |p: DVec3, from: usize| {
+            crate::path::clear(now, here.truncate(), p.truncate(), here.z)
+                && (0..setpoints.len())
+                    .filter(|&i| i != from)
+                    .filter_map(others)
+                    .all(|there| !close(p, there))
+        };
+        let aside = conflicts.iter().find_map(|&j| {
+            let there = positions[j].expect("a conflict is with a flying drone");
             let away = here.truncate() - there.truncate();
-            let dir = if away.length() > 1e-6 {
-                away.normalize()
-            } else {
-                glam::DVec2::X
-            };
-            let aside = [0.0, 90.0, -90.0, 180.0]
+            let dir = away.try_normalize().unwrap_or(glam::DVec2::X);
+            [0.0, 90.0, -90.0, 180.0]
                 .iter()
                 .map(|deg: &f64| {
-                    there.truncate()
-                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * separation
+                    (there.truncate()
+                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * separation)
+                        .extend(here.z)
                 })
-                .find(|&p| crate::path::clear(now, here.truncate(), p, here.z));
-            setpoints[k].position = match aside {
-                Some(p) => p.extend(here.z),
-                None => here + DVec3::Z * separation,
-            };
-            // Hold there: no feed-forward carrying it on into the other.
-            setpoints[k].velocity = DVec3::ZERO;
-            // The other keeps its way but does not press on into the one giving way: it
-            // brakes where it is while it closes on it faster than CLOSING_MPS (a drone
-            // tracking its targets at 4 m/s otherwise runs into it before it is aside).
+                .find(|&p| free(p, j))
+        });
+        setpoints[k].position = aside.unwrap_or(here + DVec3::Z * separation);
+        // Hold there: no feed-forward carrying it on into the others.
+        setpoints[k].velocity = DVec3::ZERO;
+        // The others keep their way but do not press on into the one giving way: each brakes
+        // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
+        // targets at 4 m/s otherwise runs into it before it is aside).
+        for &j in &conflicts {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
                 if vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
                     setpoints[j].position = pj;
@@ -252,6 +265,23 @@ mod tests {
                 setpoints[1].position,
                 DVec3::new(10.0, 0.0, 4.0),
                 "from {from}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_drone_between_two_steps_aside_from_both() {
+        // d2 hovers between d0 and d1, 1 m from each, at their altitude: stepping away from
+        // either alone puts it 0.8 m from the other. It goes where it is clear of both.
+        let mut setpoints = [at(0.0, 0.0), at(2.0, 0.0), at(1.0, 0.0)];
+        let motion = [0.0, 2.0, 1.0].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
+        separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
+        for j in 0..2 {
+            let apart = setpoints[2].position - motion[j].unwrap().0;
+            assert!(
+                apart.truncate().length() >= SEPARATION_M - 1e-9 || apart.z >= SEPARATION_M,
+                "{} from d{j}",
+                apart.length()
             );
         }
     }
