@@ -276,8 +276,8 @@ mod tests {
         let mut setpoints = [at(0.0, 0.0), at(2.0, 0.0), at(1.0, 0.0)];
         let motion = [0.0, 2.0, 1.0].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
         separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
-        for j in 0..2 {
-            let apart = setpoints[2].position - motion[j].unwrap().0;
+        for (j, m) in motion.iter().take(2).enumerate() {
+            let apart = setpoints[2].position - m.unwrap().0;
             assert!(
                 apart.truncate().length() >= SEPARATION_M - 1e-9 || apart.z >= SEPARATION_M,
                 "{} from d{j}",
