@@ -7,6 +7,7 @@ use crate::mission::Task;
 use crate::options::SimOptions;
 use crate::report::{Capture, Event, EventKind, SimReport, SortieFlown};
 use crate::setpoint::{approach, LANDING_MPS};
+use crate::watch::TRACK_RADIUS_M;
 use argus_core::file::Plan;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
@@ -111,6 +112,21 @@ pub(crate) fn motors_on(phase: &Phase, tasks: &[Task]) -> bool {
 pub(crate) fn in_transit(phase: &Phase, tasks: &[Task]) -> bool {
     match phase {
         Phase::Task { i, .. } => matches!(tasks.get(*i), Some(Task::Fly(_))),
+        _ => false,
+    }
+}
+
+/// Whether a drone in `phase` with these `tasks`, its setpoint at `at`, is on its way to a
+/// configuration in the scene `now`: on a transit, or flown there by its watch
+/// ([`Task::Track`]) from farther than [`TRACK_RADIUS_M`] (nearer, it keeps its targets in
+/// view on the way).
+pub(crate) fn en_route(phase: &Phase, tasks: &[Task], at: DVec3, now: &Scenario) -> bool {
+    match phase {
+        Phase::Task { i, .. } => match tasks.get(*i) {
+            Some(Task::Fly(_)) => true,
+            Some(Task::Track(w)) => w.follow(now, at).0.distance(at) > TRACK_RADIUS_M,
+            _ => false,
+        },
         _ => false,
     }
 }

@@ -165,7 +165,9 @@ pub struct SimReport {
     /// What the fleet covered, [`SimOptions::coverage_hz`](crate::SimOptions::coverage_hz) times a second.
     pub coverage: Vec<CoverageSample>,
     /// At each of [`SimReport::coverage`]'s samples: how many drones were airborne, and how
-    /// many of those on a transit ([`Task::Fly`](crate::mission::Task::Fly)).
+    /// many of those on their way to a configuration (on a transit,
+    /// [`Task::Fly`](crate::mission::Task::Fly), or flown there by its watch and not yet
+    /// arrived).
     pub flying: Vec<(usize, usize)>,
     /// Number of targets.
     pub targets: usize,

@@ -5,7 +5,7 @@
 
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
-use crate::drone::{advance, in_transit, motors_on, Moment, Phase, Truth};
+use crate::drone::{advance, en_route, in_transit, motors_on, Moment, Phase, Truth};
 use crate::environment::Disturbances;
 use crate::error::MissionError;
 use crate::fleet::Fleet;
@@ -565,7 +565,10 @@ impl<'a> Run<'a> {
         covered.dedup();
         self.report.coverage.push(CoverageSample { t, covered });
         let transit = (0..self.drones())
-            .filter(|&k| airborne[k].is_some() && in_transit(&self.phase[k], &self.tasks[k]))
+            .filter(|&k| {
+                let at = self.setpoints[k].position;
+                airborne[k].is_some() && en_route(&self.phase[k], &self.tasks[k], at, &self.now)
+            })
             .count();
         let flying = airborne.iter().flatten().count();
         self.report.flying.push((flying, transit));
