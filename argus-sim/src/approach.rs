@@ -24,9 +24,12 @@ pub const DIRECT_M: f64 = 12.0;
 pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 
 /// How a drone gets from `from` to a watch at `to`: `None` when the watch itself takes it
-/// there, straight across at the lower of the two altitudes, within [`DIRECT_M`] and clear by
-/// `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
-/// anything); else the transit's points, ending at `to`: in the drone's own cruise layer
+/// there, straight across at the lower of the two altitudes, however far, where that way is
+/// clear by `clearance_m` (the braking distance: a drone re-tasked on the way stops short of
+/// anything; other drones at that altitude it gives way to, [`crate::setpoint`]); a drone
+/// below the targets' heads (on its pad) climbs straight up to `to`'s altitude first, and
+/// goes straight across from there, where that is clear; else the transit's points, ending
+/// at `to`: in the drone's own cruise layer
 /// ([`layer_altitude`]: the lowest neither below the lower end nor within [`CLEARANCE_M`] of
 /// the tallest target, so that no two transits share an altitude), round what stands taller
 /// there ([`DetourCache`]), rising or sinking to it at either end; where that finds no way,
@@ -40,6 +43,12 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// // Near and in the open, the watch flies there itself.
 /// let (a, b) = (DVec3::new(5.0, 5.0, 4.0), DVec3::new(15.0, 5.0, 4.0));
 /// assert_eq!(approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap(), None);
+/// // Far, beside the plaza, too; from the ground, after a climb.
+/// let (a, b) = (DVec3::new(-10.0, 0.0, 4.0), DVec3::new(-10.0, 90.0, 4.0));
+/// assert_eq!(approach_to(&s, a, b, 5.0, (0, 3), &round).unwrap(), None);
+/// let pad = DVec3::new(-10.0, 0.0, 0.3);
+/// let up = DVec3::new(-10.0, 0.0, 4.0);
+/// assert_eq!(approach_to(&s, pad, b, 5.0, (0, 3), &round).unwrap(), Some(vec![up, b]));
 /// // building3 stands between (10, 40) and (45, 40): drone 2 of 3 goes round it in its
 /// // layer at 5 m, not over its roof at 18 m.
 /// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
@@ -56,18 +65,27 @@ pub fn approach_to(
     layer: (usize, usize),
     detours: &DetourCache<'_>,
 ) -> Result<Option<Vec<DVec3>>, MissionError> {
-    // Near, where the straight way is clear even at the lower end, the watch itself takes the
-    // drone there, to where its targets are by then rather than where they were.
-    if from.distance(to) <= DIRECT_M && clear_beside(now, from, to, clearance_m) {
-        return Ok(None);
-    }
-    // Never lower than the lower end, nor than CLEARANCE_M above the tallest target: they
-    // walk into the way after it was found clear.
-    let floor = now
+    // Never lower than CLEARANCE_M above the tallest target: they walk into the way after it
+    // was found clear.
+    let heads = now
         .targets
         .iter()
         .map(|t| t.top() + CLEARANCE_M)
-        .fold(from.z.min(to.z), f64::max);
+        .fold(0.0, f64::max);
+    // Where the straight way is clear at the lower end, the watch itself takes the drone
+    // there, to where its targets are by then rather than where they were; from below the
+    // heads, after a climb straight up.
+    if from.z >= heads.min(to.z) {
+        if clear_beside(now, from, to, clearance_m) {
+            return Ok(None);
+        }
+    } else {
+        let up = from.truncate().extend(to.z);
+        if clear_beside(now, up, to, clearance_m) {
+            return Ok(Some(vec![up, to]));
+        }
+    }
+    let floor = heads.max(from.z.min(to.z));
     let z = layer_altitude(layer, floor);
     let (a, b) = (from.truncate(), to.truncate());
     let d = detours.at(z);
