@@ -1,13 +1,12 @@
 //! How a watching drone gets to a configuration, and what the move costs it
-//! ([`crate::surveil`](mod@crate::surveil)): straight across when near and clear, else a
-//! transit in its own cruise layer, round the buildings there ([`crate::detour`]) or over them.
+//! ([`crate::surveil`](mod@crate::surveil)): straight across at the watch altitude where that
+//! is clear, else round the buildings at that altitude ([`crate::detour`]), else over them in
+//! its own cruise layer.
 
 use crate::detour::DetourCache;
 use crate::error::MissionError;
 use crate::mission::Task;
-use crate::path::{
-    clear, clear_beside, layer_altitude, path, polyline_length, up_across_down, CLEARANCE_M,
-};
+use crate::path::{clear, clear_beside, path, polyline_length, up_across_down, CLEARANCE_M};
 use crate::route::{stop_overhead_s, SETTLE_S};
 use crate::surveil::SWITCH_S;
 use crate::watch::{Watch, TRACK_RADIUS_M};
@@ -18,7 +17,7 @@ use glam::DVec3;
 /// ends, m; farther it climbs to the drone's cruise layer ([`path`]).
 pub const DIRECT_M: f64 = 12.0;
 
-/// How far a transit round tall obstacles in a cruise layer keeps from everything, m
+/// How far a transit round tall obstacles keeps from everything, m
 /// ([`crate::detour`]): the path clearance and as much again for tracking error and the
 /// drones' giving way to each other.
 pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
@@ -29,11 +28,9 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// anything; other drones at that altitude it gives way to, [`crate::setpoint`]); a drone
 /// below the targets' heads (on its pad) climbs straight up to `to`'s altitude first, and
 /// goes straight across from there, where that is clear; else the transit's points, ending
-/// at `to`: in the drone's own cruise layer
-/// ([`layer_altitude`]: the lowest neither below the lower end nor within [`CLEARANCE_M`] of
-/// the tallest target, so that no two transits share an altitude), round what stands taller
-/// there ([`DetourCache`]), rising or sinking to it at either end; where that finds no way,
-/// the climb-over [`way`].
+/// at `to`: round what stands taller ([`DetourCache`]) at the lower end's altitude (never
+/// within [`CLEARANCE_M`] of the tallest target), rising or sinking at either end; where
+/// that finds no way, the climb-over [`way`] in the drone's own cruise layer.
 ///
 /// ```
 /// use argus_sim::{approach::approach_to, detour::DetourCache};
@@ -49,12 +46,12 @@ pub const DETOUR_CLEARANCE_M: f64 = 2.0 * CLEARANCE_M;
 /// let pad = DVec3::new(-10.0, 0.0, 0.3);
 /// let up = DVec3::new(-10.0, 0.0, 4.0);
 /// assert_eq!(approach_to(&s, pad, b, 5.0, (0, 3), &round).unwrap(), Some(vec![up, b]));
-/// // building3 stands between (10, 40) and (45, 40): drone 2 of 3 goes round it in its
-/// // layer at 5 m, not over its roof at 18 m.
+/// // building3 stands between (10, 40) and (45, 40): the drone goes round it at 4 m, not
+/// // over its roof at 18 m.
 /// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
 /// let points = approach_to(&s, a, b, 5.0, (2, 3), &round).unwrap().unwrap();
-/// assert!(points.len() > 3);
-/// assert!(points.iter().all(|p| p.z <= 5.0));
+/// assert!(points.len() >= 3);
+/// assert!(points.iter().all(|p| p.z == 4.0));
 /// assert_eq!(*points.last().unwrap(), b);
 /// ```
 pub fn approach_to(
@@ -86,7 +83,7 @@ pub fn approach_to(
         }
     }
     let floor = heads.max(from.z.min(to.z));
-    let z = layer_altitude(layer, floor);
+    let z = floor;
     let (a, b) = (from.truncate(), to.truncate());
     let d = detours.at(z);
     let round = if d.sees(now, a, a) && d.sees(now, b, b) {

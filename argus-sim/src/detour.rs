@@ -1,6 +1,6 @@
 //! Ways around what stands taller than an altitude, at that altitude: the shortest path in
 //! a visibility graph whose nodes stand off every corner of the tall obstacles, so that a
-//! watching drone's transit goes round a building in its cruise layer instead of climbing
+//! watching drone's transit goes round a building at the watch altitude instead of climbing
 //! over it ([`crate::path::path`]).
 
 use crate::path::{clear_beside, CLEARANCE_M};

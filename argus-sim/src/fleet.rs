@@ -213,7 +213,7 @@ impl Fleet<'_> {
             .map(|k| in_transit(&self.phase[k], &self.tasks[k]))
             .collect();
         let speed = o.speed_mps;
-        // The ways round tall obstacles in the drones' cruise layers.
+        // The ways round tall obstacles at the altitudes the drones fly at.
         let detours = DetourCache::new(now, DETOUR_CLEARANCE_M);
         let from = |k: usize| self.setpoints[k].position;
         let picks = assign_views_bounded(
