@@ -2,6 +2,7 @@
 //! flying drones apart.
 
 use crate::controller::Setpoint;
+use argus_core::geometry::point_segment_distance;
 use argus_core::Scenario;
 use glam::DVec3;
 
@@ -22,8 +23,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to
 /// [`SEPARATION_M`] from one it conflicts with, away from it or along a turn of that, to the
-/// first such place whose way is [`crate::surveil::clear`] and that conflicts with no other
-/// flying drone (a drone squeezed between two is not pushed from one into the other), else
+/// first such place whose way is [`crate::surveil::clear`], passes no flying drone nearer than
+/// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
+/// conflicts with no other (a drone squeezed between two is not pushed from one into the
+/// other), else
 /// upwards, and held there, while each drone of the lower index brakes where it is
 /// if it closes on the first faster than [`CLOSING_MPS`]; their tasks move the setpoints on
 /// once the conflict is over. Cruise layers keep
@@ -90,8 +93,17 @@ pub(crate) fn separate(
         // Aside from each drone it conflicts with in turn, away from it (or along a turn of
         // that), to the first place clear of the scene and SEPARATION_M from every other
         // flying drone; else upwards.
+        // A place is free when its way is clear of the scene, and passes no flying drone at
+        // its altitude nearer than SEPARATION_M or than that drone is now (it does not cross
+        // the one it gives way to), and it conflicts with none but the one it steps aside from.
         let free = |p: DVec3, from: usize| {
+            let way = argus_core::geometry::Segment::new(here.truncate(), p.truncate());
             crate::path::clear(now, here.truncate(), p.truncate(), here.z)
+                && (0..setpoints.len()).filter_map(others).all(|there| {
+                    let gap = point_segment_distance(there.truncate(), &way);
+                    let now_m = here.truncate().distance(there.truncate());
+                    (there.z - here.z).abs() >= separation || gap >= separation.min(now_m) - 1e-9
+                })
                 && (0..setpoints.len())
                     .filter(|&i| i != from)
                     .filter_map(others)
@@ -284,5 +296,22 @@ mod tests {
                 apart.length()
             );
         }
+    }
+
+    #[test]
+    fn a_drone_giving_way_does_not_cross_the_one_it_gives_way_to() {
+        // d1 hovers 1 m from d0 and 1.1 m from d2, in a row at one altitude: stepping away
+        // from d0 runs into d2, and across to d0's far side passes through d0. It neither
+        // crosses nor passes d0 nearer than it is now.
+        let mut setpoints = [at(0.0, 0.0), at(1.0, 0.0), at(2.1, 0.0)];
+        let motion = [0.0, 1.0, 2.1].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
+        separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
+        let (from, to) = (DVec3::new(1.0, 0.0, 4.0), setpoints[1].position);
+        let way = argus_core::geometry::Segment::new(from.truncate(), to.truncate());
+        let gap = point_segment_distance(glam::DVec2::ZERO, &way);
+        assert!(
+            gap >= 1.0 - 1e-9 || to.z >= 4.0 + SEPARATION_M,
+            "{to}: {gap} m from d0"
+        );
     }
 }
