@@ -1,7 +1,7 @@
 //! Replanning latency of a watch: what one replan computes for 50 moving targets — the
 //! planner's configurations on the predicted scene, the offers a drone can hold, and the
 //! pairing of 10 drones with them ([`assign_views_bounded`], each move priced as flown:
-//! [`approach_s`], round the buildings in the drone's cruise layer) — in 2D (50 random
+//! [`approach_s`], straight or round the buildings at the watch altitude) — in 2D (50 random
 //! targets, BCPF and the sweep) and in 3D (a walking plaza of 50 people at the 3 altitudes
 //! `argus generate --plaza --walk` writes, the slice planner). The pairing alone is measured
 //! beside each, in the same run, and so is one local search of the 10 drones' watches
