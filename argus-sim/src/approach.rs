@@ -82,8 +82,7 @@ pub fn approach_to(
             return Ok(Some(vec![up, to]));
         }
     }
-    let floor = heads.max(from.z.min(to.z));
-    let z = floor;
+    let z = heads.max(from.z.min(to.z));
     let (a, b) = (from.truncate(), to.truncate());
     let d = detours.at(z);
     let round = if d.sees(now, a, a) && d.sees(now, b, b) {

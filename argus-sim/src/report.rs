@@ -166,8 +166,8 @@ pub struct SimReport {
     pub coverage: Vec<CoverageSample>,
     /// At each of [`SimReport::coverage`]'s samples: how many drones were airborne, and how
     /// many of those on their way to a configuration (on a transit,
-    /// [`Task::Fly`](crate::mission::Task::Fly), or flown there by its watch and not yet
-    /// arrived).
+    /// [`Task::Fly`](crate::mission::Task::Fly), or flown there by its watch from farther than
+    /// [`TRACK_RADIUS_M`](crate::watch::TRACK_RADIUS_M)).
     pub flying: Vec<(usize, usize)>,
     /// Number of targets.
     pub targets: usize,

@@ -2,7 +2,7 @@
 //! flying drones apart.
 
 use crate::controller::Setpoint;
-use argus_core::geometry::point_segment_distance;
+use argus_core::geometry::{point_segment_distance, Segment};
 use argus_core::Scenario;
 use glam::DVec3;
 
@@ -21,18 +21,17 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`CLOSING_MPS`] that could not stop [`SEPARATION_M`] short of it (a quarter second, then
 /// [`BRAKE_MPS2`]) brakes where it is. Where two drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
-/// vertically — the drone of the higher index is sent aside horizontally to
-/// [`SEPARATION_M`] from one it conflicts with, away from it or along a turn of that, to the
-/// first such place whose way is [`crate::surveil::clear`], passes no flying drone nearer than
+/// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
+/// from one it conflicts with, away from it or along a turn of that: to the first such place
+/// whose way is [`crate::surveil::clear`] and passes no flying drone nearer than
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
-/// other), else
-/// upwards, and held there, while each drone of the lower index brakes where it is
-/// if it closes on the first faster than [`CLOSING_MPS`]; their tasks move the setpoints on
-/// once the conflict is over. Cruise layers keep
-/// transits apart already; this catches what they do not: slides and tracking at a shared
-/// altitude, descents past a drone that holds, two drones sent to one place, and drones that
-/// lag their setpoints after a sharp turn.
+/// other); else upwards. It is held there, while each drone of the lower index it conflicts
+/// with brakes where it is if it closes on it faster than [`CLOSING_MPS`]; their tasks move
+/// the setpoints on once the conflict is over. The routes' cruise layers keep their transits
+/// apart already; this catches what they do not: watching drones, which move at the watch
+/// altitude, slides and tracking at a shared altitude, descents past a drone that holds, two
+/// drones sent to one place, and drones that lag their setpoints after a sharp turn.
 ///
 /// `margin_m` widens [`SEPARATION_M`] by how far the drones' position estimates may be off
 /// from each other (0 with a perfect estimate).
@@ -90,14 +89,11 @@ pub(crate) fn separate(
         if conflicts.is_empty() {
             continue;
         }
-        // Aside from each drone it conflicts with in turn, away from it (or along a turn of
-        // that), to the first place clear of the scene and SEPARATION_M from every other
-        // flying drone; else upwards.
         // A place is free when its way is clear of the scene, and passes no flying drone at
         // its altitude nearer than SEPARATION_M or than that drone is now (it does not cross
         // the one it gives way to), and it conflicts with none but the one it steps aside from.
         let free = |p: DVec3, from: usize| {
-            let way = argus_core::geometry::Segment::new(here.truncate(), p.truncate());
+            let way = Segment::new(here.truncate(), p.truncate());
             crate::path::clear(now, here.truncate(), p.truncate(), here.z)
                 && (0..setpoints.len()).filter_map(others).all(|there| {
                     let gap = point_segment_distance(there.truncate(), &way);
@@ -307,7 +303,7 @@ mod tests {
         let motion = [0.0, 1.0, 2.1].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
         separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
         let (from, to) = (DVec3::new(1.0, 0.0, 4.0), setpoints[1].position);
-        let way = argus_core::geometry::Segment::new(from.truncate(), to.truncate());
+        let way = Segment::new(from.truncate(), to.truncate());
         let gap = point_segment_distance(glam::DVec2::ZERO, &way);
         assert!(
             gap >= 1.0 - 1e-9 || to.z >= 4.0 + SEPARATION_M,
