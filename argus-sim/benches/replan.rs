@@ -60,7 +60,9 @@ fn pair(s: &Scenario, all: &[argus_sim::watch::Offer]) -> Vec<Option<usize>> {
         &drones,
         |k, c| approach_bound_s(at(k), all[c].position, 4.0),
         |k, c| {
-            approach_s(s, at(k), all[c].position, 4.0, (k, 10), &detours).unwrap_or(f64::INFINITY)
+            let clearance = Watch::clearance_for(4.0);
+            approach_s(s, at(k), all[c].position, 4.0, clearance, (k, 10), &detours)
+                .unwrap_or(f64::INFINITY)
         },
     )
 }

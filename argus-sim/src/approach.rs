@@ -112,20 +112,21 @@ pub fn approach_to(
 }
 
 /// What moving a drone flying at `speed_mps` from `from` to a watch at `to` costs
-/// ([`approach_to`]), s of its coverage: each straight leg at cruise speed and the braking to a
-/// stop at its end ([`stop_overhead_s`]), and [`SWITCH_S`] more unless the watch itself takes
-/// it less than [`TRACK_RADIUS_M`] (it keeps its targets in view on the way).
+/// ([`approach_to`], its straight ways `clearance_m` clear of everything:
+/// [`Watch::clearance_m`]), s of its coverage: each straight leg at cruise speed and the
+/// braking to a stop at its end ([`stop_overhead_s`]), and [`SWITCH_S`] more unless the watch
+/// itself takes it less than [`TRACK_RADIUS_M`] (it keeps its targets in view on the way).
 pub fn approach_s(
     now: &Scenario,
     from: DVec3,
     to: DVec3,
     speed_mps: f64,
+    clearance_m: f64,
     layer: (usize, usize),
     detours: &DetourCache<'_>,
 ) -> Result<f64, MissionError> {
-    let clearance = Watch::clearance_for(speed_mps);
     Ok(
-        match approach_to(now, from, to, clearance, layer, detours)? {
+        match approach_to(now, from, to, clearance_m, layer, detours)? {
             None => approach_bound_s(from, to, speed_mps),
             Some(points) => {
                 let brake = stop_overhead_s(speed_mps) - SETTLE_S;
@@ -147,7 +148,7 @@ pub fn approach_s(
 /// let s = argus_core::file::read_scenario("../datasets/plaza-walk.json".as_ref()).unwrap();
 /// let round = DetourCache::new(&s, 2.0);
 /// let (a, b) = (DVec3::new(10.0, 40.0, 4.0), DVec3::new(45.0, 40.0, 4.0));
-/// let flown = approach_s(&s, a, b, 4.0, (0, 3), &round).unwrap();
+/// let flown = approach_s(&s, a, b, 4.0, 5.0, (0, 3), &round).unwrap();
 /// assert!(approach_bound_s(a, b, 4.0) <= flown);
 /// ```
 pub fn approach_bound_s(from: DVec3, to: DVec3, speed_mps: f64) -> f64 {

@@ -164,7 +164,19 @@ impl Environment {
     /// assert_eq!(Environment::gnss(0.5).clearance_m(), 3.0);
     /// ```
     pub fn clearance_m(&self) -> f64 {
-        CLEARANCE_M + GNSS_SIGMAS * self.gnss_sigma_m
+        CLEARANCE_M + self.error_bound_m()
+    }
+
+    /// How far a drone's true position may be from its estimate, horizontally: [`GNSS_SIGMAS`]
+    /// standard deviations of the GNSS error, m (0 with a perfect estimate).
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// assert_eq!(Environment::CALM.error_bound_m(), 0.0);
+    /// assert_eq!(Environment::gnss(0.5).error_bound_m(), 2.0);
+    /// ```
+    pub fn error_bound_m(&self) -> f64 {
+        GNSS_SIGMAS * self.gnss_sigma_m
     }
 
     /// The environment `fleet.environment` describes, calm without one.

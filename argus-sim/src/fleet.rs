@@ -9,7 +9,7 @@ use crate::drone::{in_transit, Phase};
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
-use crate::path::polyline_length;
+use crate::path::{clear_beside, polyline_length, CLEARANCE_M};
 use crate::report::{Event, EventKind, Replan, SimReport};
 use crate::surveil::{assign_views_bounded, offers};
 use crate::watch::{Offer, Watch};
@@ -186,6 +186,13 @@ impl Fleet<'_> {
         let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
         let checker = Checker::new(now);
         let mut all = offers(sets, now, o.altitude);
+        // A drone flying on a GNSS estimate may be off by its error bound: it holds no
+        // configuration that near a wall, and its moves keep that much more clear.
+        let error = o.environment.error_bound_m();
+        if error > 0.0 {
+            all.retain(|c| clear_beside(now, c.position, c.position, CLEARANCE_M + error));
+        }
+        let clearance = Watch::clearance_for(o.speed_mps) + error;
         // Each drone's commitment: the watch it holds or flies to, where that watch would be
         // now, with what it would cover from there.
         for &k in &alive {
@@ -214,7 +221,7 @@ impl Fleet<'_> {
             .collect();
         let speed = o.speed_mps;
         // The ways round tall obstacles at the altitudes the drones fly at.
-        let detours = DetourCache::new(now, DETOUR_CLEARANCE_M);
+        let detours = DetourCache::new(now, DETOUR_CLEARANCE_M + error);
         let from = |k: usize| self.setpoints[k].position;
         let picks = assign_views_bounded(
             &all,
@@ -228,8 +235,16 @@ impl Fleet<'_> {
                 }
             },
             |k, c| {
-                approach_s(now, from(k), all[c].position, speed, (k, n), &detours)
-                    .unwrap_or(f64::INFINITY)
+                approach_s(
+                    now,
+                    from(k),
+                    all[c].position,
+                    speed,
+                    clearance,
+                    (k, n),
+                    &detours,
+                )
+                .unwrap_or(f64::INFINITY)
             },
         );
         let mut assigned = vec![None; n];
@@ -237,7 +252,7 @@ impl Fleet<'_> {
         for (i, &k) in alive.iter().enumerate() {
             let Some(c) = picks[i] else { continue };
             let offer = &all[c];
-            let w = offer.watch(now, ahead_t, Watch::clearance_for(speed));
+            let w = offer.watch(now, ahead_t, clearance);
             if offer.holder == Some(k) {
                 // It keeps its commitment: the watch is anchored anew where it is going.
                 kept += 1;

@@ -209,3 +209,27 @@ fn walkers_in_straight_lines_are_covered_once_the_drones_have_arrived() {
     );
     assert!(fraction >= 0.95, "{fraction} from {settled} s on");
 }
+
+#[test]
+fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
+    // The walking plaza of seed 2, ten drones on an estimate off by σ = 1 m in a 5 m/s east
+    // wind with gusts: the moves keep the estimate's error bound clear as well as the braking
+    // distance, and no drone touches a building (one did at 24 s when they kept only the
+    // latter).
+    let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
+        seed: 2,
+        walk_mps: Some(0.8),
+        ..Default::default()
+    })
+    .unwrap();
+    let s = argus_core::file::validate_scenario(&f, "walk-2").unwrap();
+    let mut environment = argus_sim::Environment::CALM.with_gnss(1.0);
+    environment.wind_mps = glam::DVec3::new(5.0, 0.0, 0.0);
+    environment.gust_sigma_mps = 1.5;
+    let o = SimOptions {
+        duration_s: 60.0,
+        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
+    };
+    let r = watch(&s, 10, 2.0, 30.0, &o);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+}
