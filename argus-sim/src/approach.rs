@@ -6,7 +6,9 @@
 use crate::detour::DetourCache;
 use crate::error::MissionError;
 use crate::mission::Task;
-use crate::path::{clear, clear_beside, path, polyline_length, up_across_down, CLEARANCE_M};
+use crate::path::{
+    ceiling_within, clear_beside, path_within, polyline_length, up_across_down, CLEARANCE_M,
+};
 use crate::route::{stop_overhead_s, SETTLE_S};
 use crate::surveil::SWITCH_S;
 use crate::watch::{Watch, TRACK_RADIUS_M};
@@ -102,7 +104,14 @@ pub fn approach_to(
             }
             points
         }
-        None => way(now, from, to, layer)?,
+        // Over them, as far from them as the way round (less its allowance for giving way).
+        None => way(
+            now,
+            from,
+            to,
+            layer,
+            CLEARANCE_M + detours.clearance_m() - DETOUR_CLEARANCE_M,
+        )?,
     };
     // One short straight leg is the watch's own to fly.
     if points.len() == 1 && points[0].distance(from) <= TRACK_RADIUS_M {
@@ -177,18 +186,31 @@ pub fn tasks_to(
     Ok(tasks)
 }
 
-/// The way from `a` to `b`: straight across when they are within [`DIRECT_M`] and the way is
-/// [`clear`] at the higher of their altitudes (rising or sinking at the lower end), else the
-/// climb-over [`path`] in the drone's cruise layer. Ends at `b`.
+/// The way from `a` to `b`, `clearance_m` clear of everything ([`ceiling_within`]): straight
+/// across when they are within [`DIRECT_M`] and the way is clear at the higher of their
+/// altitudes (rising or sinking at the lower end), else the climb-over [`path_within`] in the
+/// drone's cruise layer. Ends at `b`.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec3;
+/// // Over building1 (24.212 m): 1 m clear, up to 26 m; 3 m clear (a GNSS error bound), 28 m.
+/// let (a, b) = (DVec3::new(50.0, 27.0, 4.0), DVec3::new(65.0, 27.0, 4.0));
+/// let top = |m| argus_sim::approach::way(&s, a, b, (0, 1), m).unwrap()[0].z;
+/// assert_eq!((top(1.0), top(3.0)), (26.0, 28.0));
+/// ```
 pub fn way(
     now: &Scenario,
     a: DVec3,
     b: DVec3,
     layer: (usize, usize),
+    clearance_m: f64,
 ) -> Result<Vec<DVec3>, MissionError> {
     let z = a.z.max(b.z);
-    if a.distance(b) > DIRECT_M || !clear(now, a.truncate(), b.truncate(), z) {
-        return path(now, a, b, layer);
+    let clear =
+        ceiling_within(now, a.truncate(), b.truncate(), clearance_m).is_ok_and(|top| top <= z);
+    if a.distance(b) > DIRECT_M || !clear {
+        return path_within(now, a, b, layer, clearance_m);
     }
     Ok(up_across_down(a, b, z))
 }

@@ -186,6 +186,11 @@ pub struct DetourCache<'s> {
 }
 
 impl<'s> DetourCache<'s> {
+    /// How far the ways round keep from everything, m.
+    pub fn clearance_m(&self) -> f64 {
+        self.clearance_m
+    }
+
     /// No graph yet, of `now` and `clearance_m`.
     pub fn new(now: &'s Scenario, clearance_m: f64) -> Self {
         DetourCache {
