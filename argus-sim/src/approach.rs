@@ -16,7 +16,7 @@ use argus_core::Scenario;
 use glam::DVec3;
 
 /// How far the climb-over way ([`way`]) goes straight across at the higher altitude of its
-/// ends, m; farther it climbs to the drone's cruise layer ([`path`]).
+/// ends, m; farther it climbs to the drone's cruise layer ([`crate::path::path`]).
 pub const DIRECT_M: f64 = 12.0;
 
 /// How far a transit round tall obstacles keeps from everything, m
