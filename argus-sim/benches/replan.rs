@@ -15,6 +15,7 @@ use argus_core::{file, Scenario};
 use argus_sim::approach::{approach_bound_s, approach_s, DETOUR_CLEARANCE_M};
 use argus_sim::checker::Checker;
 use argus_sim::detour::DetourCache;
+use argus_sim::path::CLEARANCE_M;
 use argus_sim::refine::{refine_all, REFINE_MARGIN};
 use argus_sim::surveil::{assign_views_bounded, choose, default_planner, offers};
 use argus_sim::watch::Watch;
@@ -46,7 +47,7 @@ fn solid() -> Scenario {
 
 fn replan(s: &Scenario, altitude: f64) -> Vec<Option<usize>> {
     let sets = default_planner(s).expect("plan");
-    let all = offers(&sets, s, altitude);
+    let all = offers(&sets, s, altitude, CLEARANCE_M);
     pair(s, &all)
 }
 
@@ -74,7 +75,7 @@ fn bench_replan(c: &mut Criterion) {
         group.bench_function(format!("{name}: plan, offers and pairing"), |b| {
             b.iter(|| replan(&s, altitude))
         });
-        let all = offers(&default_planner(&s).unwrap(), &s, altitude);
+        let all = offers(&default_planner(&s).unwrap(), &s, altitude, CLEARANCE_M);
         group.bench_function(format!("{name}: pairing alone"), |b| {
             b.iter(|| pair(&s, &all))
         });

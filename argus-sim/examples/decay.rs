@@ -8,6 +8,7 @@
 //! `cargo run --release -p argus-sim --example decay -- datasets/plaza-walk.json 20 10 refine`
 
 use argus_sim::checker::Checker;
+use argus_sim::path::CLEARANCE_M;
 use argus_sim::refine::{refine_all, REFINE_MARGIN, REFINE_S};
 use argus_sim::surveil::{choose, default_planner, offers};
 use argus_sim::watch::Watch;
@@ -33,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.place_targets(t, &mut now.targets);
         let checker = Checker::new(&now);
         if t >= next {
-            let mut all = offers(&default_planner(&now)?, &now, s.altitudes.min);
+            let mut all = offers(&default_planner(&now)?, &now, s.altitudes.min, CLEARANCE_M);
             for o in &mut all {
                 o.covers = checker.covered(o.position, o.yaw, o.tilt);
             }

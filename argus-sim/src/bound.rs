@@ -6,6 +6,7 @@
 //! `1 − 1/e` of the best `k` of them.
 
 use crate::checker::Checker;
+use crate::path::CLEARANCE_M;
 use crate::report::CoverageSample;
 use crate::surveil::{choose, offers, Planner};
 use argus_core::{PlanError, Scenario};
@@ -39,7 +40,7 @@ pub fn teleport(
             scenario.place_targets(t, &mut now.targets);
             let sets = planner(&now)?;
             let checker = Checker::new(&now);
-            let mut all = offers(&sets, &now, altitude);
+            let mut all = offers(&sets, &now, altitude, CLEARANCE_M);
             for o in &mut all {
                 o.covers = checker.covered(o.position, o.yaw, o.tilt);
             }

@@ -9,7 +9,7 @@ use crate::drone::{in_transit, Phase};
 use crate::error::MissionError;
 use crate::mission::{cameras_in, Leg, Task};
 use crate::options::SimOptions;
-use crate::path::{clear_beside, polyline_length, CLEARANCE_M};
+use crate::path::polyline_length;
 use crate::report::{Event, EventKind, Replan, SimReport};
 use crate::surveil::{assign_views_bounded, offers};
 use crate::watch::{Offer, Watch};
@@ -185,14 +185,10 @@ impl Fleet<'_> {
         let n = self.tasks.len();
         let alive: Vec<usize> = (0..n).filter(|&k| self.phase[k] != Phase::Failed).collect();
         let checker = Checker::new(now);
-        let mut all = offers(sets, now, o.altitude);
         // A drone flying on a GNSS estimate may be off by its error bound: it holds no
         // configuration that near a wall, and its moves keep that much more clear.
         let error = o.environment.error_bound_m();
-        if error > 0.0 {
-            all.retain(|c| clear_beside(now, c.position, c.position, CLEARANCE_M + error));
-        }
-        let clearance = Watch::clearance_for(o.speed_mps) + error;
+        let mut all = offers(sets, now, o.altitude, o.environment.clearance_m());
         // Each drone's commitment: the watch it holds or flies to, where that watch would be
         // now, with what it would cover from there.
         for &k in &alive {
@@ -220,6 +216,7 @@ impl Fleet<'_> {
             .map(|k| in_transit(&self.phase[k], &self.tasks[k]))
             .collect();
         let speed = o.speed_mps;
+        let clearance = Watch::clearance_for(speed) + error;
         // The ways round tall obstacles at the altitudes the drones fly at.
         let detours = DetourCache::new(now, DETOUR_CLEARANCE_M + error);
         let from = |k: usize| self.setpoints[k].position;

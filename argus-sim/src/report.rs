@@ -257,7 +257,8 @@ impl SimReport {
         (!inside.is_empty()).then(|| inside.iter().sum::<f64>() / inside.len() as f64)
     }
 
-    /// The share of the airborne drone-time spent on transits at the samples in `[from, to]`;
+    /// The share of the airborne drone-time spent on the way to a configuration
+    /// ([`SimReport::flying`]) at the samples in `[from, to]`;
     /// `None` when no drone was airborne there.
     ///
     /// ```

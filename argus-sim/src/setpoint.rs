@@ -23,7 +23,7 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that: to the first such place
-/// whose way is [`crate::surveil::clear`] and passes no flying drone nearer than
+/// whose way is [`crate::path::clear`] and passes no flying drone nearer than
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
 /// other); else upwards. It is held there, while each drone of the lower index it conflicts

@@ -208,7 +208,7 @@ struct Run<'a> {
     touching: BTreeSet<(usize, String)>,
     /// Watching: what the fleet has seen of the targets' motion.
     observer: Observer,
-    /// Watching: when the tracking drones next search for better poses ([`refine`]), s.
+    /// Watching: when the tracking drones next search for better poses ([`crate::refine`]), s.
     next_refine: f64,
     /// Watching: where each drone in transit looks ([`look`]): pan and tilt, radians.
     looks: Vec<Option<(f64, f64)>>,

@@ -12,7 +12,7 @@
 //! near it that keeps the most of its targets, and of those no other drone has, in view
 //! ([`crate::refine`]).
 
-use crate::path::clear;
+use crate::path::clear_beside;
 use crate::watch::Offer;
 use argus_core::file::SetSystem;
 use argus_core::{PlanError, Scenario};
@@ -91,9 +91,11 @@ impl std::fmt::Debug for Surveillance<'_> {
 }
 
 /// The configurations of `sets`, 2D ones at `altitude`, leaving out those a drone cannot
-/// hold: within [`CLEARANCE_M`](crate::path::CLEARANCE_M) of something as tall
-/// ([`clear`]); the planner's poses are points, a drone is not.
-pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
+/// hold: within `clearance_m` of something as tall ([`clear_beside`]; at least
+/// [`CLEARANCE_M`](crate::path::CLEARANCE_M), and more for a drone whose position estimate
+/// may be off, [`Environment::clearance_m`](crate::Environment::clearance_m)); the planner's
+/// poses are points, a drone is not.
+pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64, clearance_m: f64) -> Vec<Offer> {
     let index: std::collections::HashMap<&str, usize> = now
         .targets
         .iter()
@@ -104,7 +106,7 @@ pub fn offers(sets: &SetSystem, now: &Scenario, altitude: f64) -> Vec<Offer> {
         .iter()
         .filter(|cam| {
             let p = cam.position.with_altitude(altitude);
-            clear(now, p.truncate(), p.truncate(), p.z)
+            clear_beside(now, p, p, clearance_m)
         })
         .map(|cam| {
             let mut covers: Vec<usize> = cam
@@ -369,6 +371,7 @@ impl PartialOrd for Pair {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::path::CLEARANCE_M;
     use argus_core::file::read_scenario;
     use glam::{DVec2, DVec3};
 
@@ -386,7 +389,7 @@ mod tests {
     fn choose_covers_most_and_keeps_held_views_unless_clearly_beaten() {
         let s = read_scenario("../datasets/paper-small.json".as_ref()).unwrap();
         let sets = default_planner(&s).unwrap();
-        let all = offers(&sets, &s, 2.0);
+        let all = offers(&sets, &s, 2.0, CLEARANCE_M);
         // Enough drones: a cover of everything any configuration covers, no more than greedy
         // set cover needs.
         let union = |cs: &mut dyn Iterator<Item = &Offer>| {
@@ -542,7 +545,7 @@ mod tests {
     fn a_watch_follows_its_targets_and_keeps_out_of_walls() {
         let mut s = read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
         let sets = default_planner(&s).unwrap();
-        let w = offers(&sets, &s, 2.0)[0].watch(&s, 0.0, 1.0);
+        let w = offers(&sets, &s, 2.0, CLEARANCE_M)[0].watch(&s, 0.0, 1.0);
         assert_eq!(w.follow(&s, w.position), (w.position, w.yaw));
         // Move every target 1 m east: the watch moves with them and looks the same way.
         let east = DVec2::X;
