@@ -19,7 +19,9 @@ pub const CLOSING_MPS: f64 = 0.5;
 
 /// Keep flying drones apart. A drone closing on another at its altitude faster than
 /// [`CLOSING_MPS`] that could not stop [`SEPARATION_M`] short of it (a quarter second, then
-/// [`BRAKE_MPS2`]) brakes where it is. Where two drones conflict — their positions extrapolated
+/// [`BRAKE_MPS2`], for it and for the other if that closes on it too) brakes: it holds the
+/// point where it began to (`held`, kept between calls) while it closes so fast, and does not
+/// step aside until it has slowed. Where two drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that: to the first such place
@@ -27,11 +29,12 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
 /// other); else upwards. It is held there, while each drone of the lower index it conflicts
-/// with brakes where it is if it closes on it faster than [`CLOSING_MPS`]; their tasks move
-/// the setpoints on once the conflict is over. The routes' cruise layers keep their transits
-/// apart already; this catches what they do not: watching drones, which move at the watch
-/// altitude, slides and tracking at a shared altitude, descents past a drone that holds, two
-/// drones sent to one place, and drones that lag their setpoints after a sharp turn.
+/// with brakes if it closes on it faster than [`CLOSING_MPS`], unless it is stepping aside
+/// from a third itself; their tasks move the setpoints on once the conflict is over. The
+/// routes' cruise layers keep their transits apart already; this catches what they do not:
+/// watching drones, which move at the watch altitude, slides and tracking at a shared
+/// altitude, descents past a drone that holds, two drones sent to one place, and drones that
+/// lag their setpoints after a sharp turn.
 ///
 /// `margin_m` widens [`SEPARATION_M`] by how far the drones' position estimates may be off
 /// from each other (0 with a perfect estimate).
@@ -41,8 +44,18 @@ pub(crate) fn separate(
     flying: &[bool],
     now: &Scenario,
     margin_m: f64,
+    held: &mut [Option<DVec3>],
 ) {
     let separation = SEPARATION_M + margin_m;
+    // A braking drone holds the point where it began to brake, not wherever it has got to:
+    // in wind, a setpoint that follows the drone lets the gusts push it on into the other.
+    let mut braked = vec![false; setpoints.len()];
+    let mut brake = |sp: &mut Setpoint, k: usize, at: DVec3, braked: &mut [bool]| {
+        sp.position = *held[k].get_or_insert(at);
+        sp.velocity = DVec3::ZERO;
+        braked[k] = true;
+    };
+    let mut aside = vec![false; setpoints.len()];
     // Where each drone will be in LOOKAHEAD_S at its present velocity.
     let positions: Vec<Option<DVec3>> = motion
         .iter()
@@ -58,20 +71,21 @@ pub(crate) fn separate(
         let Some((pk, vk)) = motion[k] else {
             continue;
         };
-        let too_close = |&(pj, _): &(DVec3, DVec3)| {
+        let too_close = |&(pj, vj): &(DVec3, DVec3)| {
             let to = (pj - pk).truncate();
             let closing = vk.truncate().dot(to.normalize_or_zero());
+            // The other may be closing too, and braking as late: both ways to a stop count.
+            let coming = vj.truncate().dot(-to.normalize_or_zero()).max(0.0);
             (pj.z - pk.z).abs() < separation
                 && closing > CLOSING_MPS
-                && to.length() - stopping_m(closing) < separation
+                && to.length() - stopping_m(closing) - stopping_m(coming) < separation
         };
         let brakes = (0..setpoints.len())
             .filter(|&j| j != k && flying[j])
             .filter_map(|j| motion[j])
             .any(|m| too_close(&m));
         if brakes {
-            setpoints[k].position = pk;
-            setpoints[k].velocity = DVec3::ZERO;
+            brake(&mut setpoints[k], k, pk, &mut braked);
         }
     }
     for k in 0..setpoints.len() {
@@ -79,6 +93,10 @@ pub(crate) fn separate(
             continue;
         };
         let others = |j: usize| positions[j].filter(|_| j != k && flying[j]);
+        if braked[k] {
+            // Too fast to step aside: it stops first.
+            continue;
+        }
         let conflicts: Vec<usize> = (0..k)
             .filter(|&j| {
                 others(j).is_some_and(|there| {
@@ -105,7 +123,7 @@ pub(crate) fn separate(
                     .filter_map(others)
                     .all(|there| !close(p, there))
         };
-        let aside = conflicts.iter().find_map(|&j| {
+        let place = conflicts.iter().find_map(|&j| {
             let there = positions[j].expect("a conflict is with a flying drone");
             let away = here.truncate() - there.truncate();
             let dir = away.try_normalize().unwrap_or(glam::DVec2::X);
@@ -118,19 +136,25 @@ pub(crate) fn separate(
                 })
                 .find(|&p| free(p, j))
         });
-        setpoints[k].position = aside.unwrap_or(here + DVec3::Z * separation);
+        setpoints[k].position = place.unwrap_or(here + DVec3::Z * separation);
         // Hold there: no feed-forward carrying it on into the others.
         setpoints[k].velocity = DVec3::ZERO;
+        aside[k] = true;
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
-        // targets at 4 m/s otherwise runs into it before it is aside).
-        for &j in &conflicts {
+        // targets at 4 m/s otherwise runs into it before it is aside). One already stepping
+        // aside from a third keeps going there: its way passes none nearer than they are.
+        for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
                 if vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
-                    setpoints[j].position = pj;
-                    setpoints[j].velocity = DVec3::ZERO;
+                    brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
+        }
+    }
+    for (k, held) in held.iter_mut().enumerate() {
+        if !braked[k] {
+            *held = None;
         }
     }
     // A drone on the ground cannot give way: a flying one keeps KEEP_OUT_M (widened as the
@@ -228,7 +252,14 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
             Some((DVec3::new(2.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut [None; 2],
+        );
         // d1 (the higher index) gives way: SEPARATION_M from d0's position 0.5 s ahead.
         let aside = setpoints[1].position - DVec3::new(2.0, 0.0, 4.0);
         assert!((aside.length() - SEPARATION_M).abs() < 1e-9, "{aside}");
@@ -243,7 +274,14 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(-0.2, 0.0, 0.0))),
             Some((DVec3::new(0.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut [None; 2],
+        );
         assert_eq!(setpoints[0].position, DVec3::new(-10.0, 0.0, 4.0));
     }
 
@@ -257,7 +295,14 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
             Some((DVec3::new(-5.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
         ];
-        separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut [None; 2],
+        );
         assert_eq!(setpoints[1].position, DVec3::new(-5.0, 0.0, 4.0));
         assert_eq!(setpoints[1].velocity, DVec3::ZERO);
         assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0));
@@ -268,7 +313,14 @@ mod tests {
                 Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
                 Some((from, DVec3::new(4.0, 0.0, 0.0))),
             ];
-            separate(&mut setpoints, &motion, &[true, true], &open_ground(), 0.0);
+            separate(
+                &mut setpoints,
+                &motion,
+                &[true, true],
+                &open_ground(),
+                0.0,
+                &mut [None; 2],
+            );
             assert_eq!(
                 setpoints[1].position,
                 DVec3::new(10.0, 0.0, 4.0),
@@ -278,12 +330,91 @@ mod tests {
     }
 
     #[test]
+    fn a_braking_drone_holds_where_it_began_to_brake() {
+        // d1 flies at 4 m/s at d0, which hovers 5 m ahead: it brakes. A step later its task
+        // has moved its setpoint on and a gust has pushed it 0.1 m nearer: it still holds the
+        // point where it began to brake, so the controller pulls it back against the gust.
+        let mut held = [None; 2];
+        let start = DVec3::new(-5.0, 0.0, 4.0);
+        let mut setpoints = [at(0.0, 0.0), at(-4.0, 4.0)];
+        let mut motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
+            Some((start, DVec3::new(4.0, 0.0, 0.0))),
+        ];
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut held,
+        );
+        assert_eq!((setpoints[1].position, held[1]), (start, Some(start)));
+        motion[1] = Some((DVec3::new(-4.9, 0.0, 4.0), DVec3::new(3.5, 0.0, 0.0)));
+        setpoints[1] = at(-3.0, 4.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut held,
+        );
+        assert_eq!(setpoints[1].position, start);
+        // Stopped, and no longer in conflict, it is let go.
+        motion[1] = Some((DVec3::new(-4.9, 0.0, 4.0), DVec3::ZERO));
+        setpoints[1] = at(-4.9, 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true, true],
+            &open_ground(),
+            0.0,
+            &mut held,
+        );
+        assert_eq!(held, [None, None]);
+        assert_eq!(setpoints[1].position, DVec3::new(-4.9, 0.0, 4.0));
+    }
+
+    #[test]
+    fn two_drones_closing_head_on_both_brake_in_time() {
+        // d0 and d1 fly at 3 m/s at each other. Each stops within 3 m (a quarter second, then
+        // 2 m/s²), so 7 m apart both must brake, though either alone could wait until 4.2 m.
+        for gap in [7.0, 4.0] {
+            let mut setpoints = [at(10.0, 3.0), at(-10.0, -3.0)];
+            let motion = [
+                Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(3.0, 0.0, 0.0))),
+                Some((DVec3::new(gap, 0.0, 4.0), DVec3::new(-3.0, 0.0, 0.0))),
+            ];
+            separate(
+                &mut setpoints,
+                &motion,
+                &[true, true],
+                &open_ground(),
+                0.0,
+                &mut [None; 2],
+            );
+            // 4 m apart their look-ahead positions conflict too; d1, too fast to step aside,
+            // stops first.
+            assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0), "{gap} m");
+            assert_eq!(setpoints[1].position, DVec3::new(gap, 0.0, 4.0), "{gap} m");
+        }
+    }
+
+    #[test]
     fn a_drone_between_two_steps_aside_from_both() {
         // d2 hovers between d0 and d1, 1 m from each, at their altitude: stepping away from
         // either alone puts it 0.8 m from the other. It goes where it is clear of both.
         let mut setpoints = [at(0.0, 0.0), at(2.0, 0.0), at(1.0, 0.0)];
         let motion = [0.0, 2.0, 1.0].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
-        separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 3],
+            &open_ground(),
+            0.0,
+            &mut [None; 3],
+        );
         for (j, m) in motion.iter().take(2).enumerate() {
             let apart = setpoints[2].position - m.unwrap().0;
             assert!(
@@ -301,7 +432,14 @@ mod tests {
         // crosses nor passes d0 nearer than it is now.
         let mut setpoints = [at(0.0, 0.0), at(1.0, 0.0), at(2.1, 0.0)];
         let motion = [0.0, 1.0, 2.1].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
-        separate(&mut setpoints, &motion, &[true; 3], &open_ground(), 0.0);
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 3],
+            &open_ground(),
+            0.0,
+            &mut [None; 3],
+        );
         let (from, to) = (DVec3::new(1.0, 0.0, 4.0), setpoints[1].position);
         let way = Segment::new(from.truncate(), to.truncate());
         let gap = point_segment_distance(glam::DVec2::ZERO, &way);

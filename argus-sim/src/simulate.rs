@@ -27,6 +27,9 @@ use std::collections::BTreeSet;
 /// The largest position-error integral of the integral action, m·s: a bound against wind-up.
 const INTEGRAL_LIMIT_M_S: f64 = 5.0;
 
+/// The integral action integrates while the drone moves slower than this, m/s.
+const SETTLED_MPS: f64 = 0.5;
+
 /// Fly `plan`'s routes in `scenario`.
 ///
 /// ```no_run
@@ -204,6 +207,8 @@ struct Run<'a> {
     thrusts: Vec<[f64; 4]>,
     energy: Vec<f64>,
     integral: Vec<DVec3>,
+    /// Where each braking drone began to brake (see [`separate`]).
+    held: Vec<Option<DVec3>>,
     /// What each drone has touched already (a contact is logged once).
     touching: BTreeSet<(usize, String)>,
     /// Watching: what the fleet has seen of the targets' motion.
@@ -239,6 +244,7 @@ impl<'a> Run<'a> {
             thrusts: vec![[0.0; 4]; n],
             energy: vec![0.0; n],
             integral: vec![DVec3::ZERO; n],
+            held: vec![None; n],
             touching: BTreeSet::new(),
             observer: Observer::default(),
             next_refine: 0.0,
@@ -496,6 +502,7 @@ impl<'a> Run<'a> {
                 &flying,
                 &self.now,
                 o.environment.relative_error_m(),
+                &mut self.held,
             );
         }
         let mut airborne = vec![None; self.drones()];
@@ -513,9 +520,14 @@ impl<'a> Run<'a> {
                 let mut sp = self.setpoints[k];
                 if o.gains.ki > 0.0 {
                     // Integral action, as a bias of the position setpoint: a steady wind
-                    // leaves no offset.
-                    self.integral[k] = (self.integral[k] + (state.position - sp.position) * dt)
-                        .clamp_length_max(INTEGRAL_LIMIT_M_S);
+                    // leaves no offset. It integrates only while the drone hovers where the
+                    // setpoint holds still: the lag behind a moving setpoint, or the overshoot
+                    // past one that stopped, would wind it up, and the bias would carry the
+                    // drone on by as much once the setpoint holds (into a wall or a drone).
+                    if sp.velocity == DVec3::ZERO && state.velocity.length() < SETTLED_MPS {
+                        self.integral[k] = (self.integral[k] + (state.position - sp.position) * dt)
+                            .clamp_length_max(INTEGRAL_LIMIT_M_S);
+                    }
                     sp.position -= self.integral[k] * (o.gains.ki / o.gains.kx);
                 }
                 control(v, &o.gains, &state, &sp)

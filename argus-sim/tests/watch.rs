@@ -233,3 +233,28 @@ fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
     let r = watch(&s, 10, 2.0, 30.0, &o);
     assert!(r.collisions.is_empty(), "{:?}", r.collisions);
 }
+
+#[test]
+fn in_a_strong_gusty_wind_twenty_drones_keep_apart() {
+    // The walking plaza of seed 3, twenty drones in a 6 m/s wind with 2 m/s gusts. Two drones
+    // closing at each other braked where they had got to at every step, so the gusts pushed
+    // them on into each other (d6 and d7 touched at 13.4 s); braking, they now hold where they
+    // began to, both count each other's way to a stop, and the integral action does not wind
+    // up on the lag behind a moving setpoint (a drone overshot its stop into a wall).
+    let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
+        seed: 3,
+        walk_mps: Some(0.8),
+        ..Default::default()
+    })
+    .unwrap();
+    let s = argus_core::file::validate_scenario(&f, "walk-3").unwrap();
+    let mut environment = argus_sim::Environment::CALM;
+    environment.wind_mps = glam::DVec3::new(6.0, 2.0, 0.0);
+    environment.gust_sigma_mps = 2.0;
+    let o = SimOptions {
+        duration_s: 40.0,
+        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
+    };
+    let r = watch(&s, 20, 2.0, 20.0, &o);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+}
