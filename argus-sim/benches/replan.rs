@@ -5,19 +5,23 @@
 //! targets, BCPF and the sweep) and in 3D (a walking plaza of 50 people at the 3 altitudes
 //! `argus generate --plaza --walk` writes, the slice planner). The pairing alone is measured
 //! beside each, in the same run, and so is one local search of the 10 drones' watches
-//! ([`refine_all`], what each tracking drone does every second between replans).
+//! ([`refine_all`], what each tracking drone does every second between replans), and the
+//! replan with the BCPF boundaries sampled as finely as a static plan's (the baseline of
+//! [`WATCH_EPS_A`]).
 //!
 //! `cargo bench -p argus-sim --bench replan`
 
 use argus_3d::generate::{plaza, PlazaOptions};
 use argus_core::generate::{generate, GenerateOptions};
-use argus_core::{file, Scenario};
+use argus_core::{file, PlanOptions, Scenario};
 use argus_sim::approach::{approach_bound_s, approach_s, DETOUR_CLEARANCE_M};
 use argus_sim::checker::Checker;
 use argus_sim::detour::DetourCache;
 use argus_sim::path::CLEARANCE_M;
 use argus_sim::refine::{refine_all, REFINE_MARGIN};
-use argus_sim::surveil::{assign_views_bounded, choose, default_planner, offers};
+use argus_sim::surveil::{
+    assign_views_bounded, choose, default_planner, offers, sampled_planner, WATCH_EPS_A,
+};
 use argus_sim::watch::Watch;
 use criterion::{criterion_group, criterion_main, Criterion};
 use glam::DVec3;
@@ -45,8 +49,8 @@ fn solid() -> Scenario {
     file::validate_scenario(&f, "plaza-50").expect("valid")
 }
 
-fn replan(s: &Scenario, altitude: f64) -> Vec<Option<usize>> {
-    let sets = default_planner(s).expect("plan");
+fn replan(s: &Scenario, altitude: f64, eps_a: f64) -> Vec<Option<usize>> {
+    let sets = sampled_planner(s, eps_a).expect("plan");
     let all = offers(&sets, s, altitude, CLEARANCE_M);
     pair(s, &all)
 }
@@ -73,8 +77,12 @@ fn bench_replan(c: &mut Criterion) {
     group.sample_size(20);
     for (name, s, altitude) in [("2D", flat(), 2.0), ("3D", solid(), 4.0)] {
         group.bench_function(format!("{name}: plan, offers and pairing"), |b| {
-            b.iter(|| replan(&s, altitude))
+            b.iter(|| replan(&s, altitude, WATCH_EPS_A))
         });
+        group.bench_function(
+            format!("{name}: the same, BCPF sampled as a static plan is (baseline)"),
+            |b| b.iter(|| replan(&s, altitude, PlanOptions::default().eps_a)),
+        );
         let all = offers(&default_planner(&s).unwrap(), &s, altitude, CLEARANCE_M);
         group.bench_function(format!("{name}: pairing alone"), |b| {
             b.iter(|| pair(&s, &all))

@@ -28,10 +28,10 @@ pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, PlanError> + Sync;
 
 /// The default planner's configurations (its set system, which does not depend on how the
 /// plan's cover is then chosen, so the quickest selector, greedy, chooses it): those of BCPF
-/// sampling and the angular sweep in 2D,
-/// on a camera narrowed by [`argus_3d::Margin`]'s default (so that a drone a few centimetres
-/// off still covers what it was sent for; the claims hold for the real camera too), and those
-/// of the slice planner, which has that margin already, in 3D.
+/// sampling every [`WATCH_EPS_A`] and the angular sweep in 2D, on a camera narrowed by
+/// [`argus_3d::Margin`]'s default (so that a drone a few centimetres off still covers what it
+/// was sent for; the claims hold for the real camera too), and those of the slice planner,
+/// which has that margin already, at the same sampling step in 3D.
 ///
 /// ```
 /// let s = argus_core::file::read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
@@ -48,11 +48,30 @@ pub type Planner = dyn Fn(&Scenario) -> Result<SetSystem, PlanError> + Sync;
 /// }
 /// ```
 pub fn default_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
+    sampled_planner(s, WATCH_EPS_A)
+}
+
+/// The BCPF sampling step of [`default_planner`], radians: twice the static planner's
+/// (`argus_core::PlanOptions::default().eps_a`, 0.1). A replan is then 0.6× as long
+/// (`cargo bench -p argus-sim --bench replan`), and the local search between replans
+/// ([`crate::refine`]) moves the drones off the sampled poses anyway.
+pub const WATCH_EPS_A: f64 = 0.2;
+
+/// [`default_planner`] with the BCPF boundaries sampled every `eps_a` radians.
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/testbed-3.json".as_ref()).unwrap();
+/// let fine = argus_sim::surveil::sampled_planner(&s, 0.1).unwrap();
+/// let coarse = argus_sim::surveil::sampled_planner(&s, 0.4).unwrap();
+/// assert!(coarse.configurations.len() < fine.configurations.len());
+/// ```
+pub fn sampled_planner(s: &Scenario, eps_a: f64) -> Result<SetSystem, PlanError> {
     // Only the configurations are wanted, not the plan's cover: greedy picks it fastest.
     let selector = argus_core::planner::Selector::Greedy;
     if s.is_3d() {
         let options = argus_3d::Options {
             selector,
+            eps_a,
             ..Default::default()
         };
         argus_3d::plan_with_set_system(s, &options).map(|(_, sets)| sets)
@@ -63,6 +82,7 @@ pub fn default_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
         };
         let options = argus_core::PlanOptions {
             selector,
+            eps_a,
             ..Default::default()
         };
         let (_, trace) = argus_core::plan_traced(&narrowed, &options)?;

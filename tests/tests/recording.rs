@@ -432,8 +432,14 @@ fn a_watch_of_walkers_is_recorded_with_their_motion_and_coverage() {
         "{err}"
     );
     assert!(err.contains("collisions: 0"), "{err}");
+    assert!(err.contains("within reach of the depot"), "{err}");
     let entities = decode(&rrd);
-    assert!(has_component(&entities["/coverage"], "Scalars:scalars"));
+    for series in ["/coverage", "/coverage/bound", "/coverage/reach"] {
+        assert!(
+            has_component(&entities[series], "Scalars:scalars"),
+            "{series}"
+        );
+    }
     assert!(has_component(
         &entities["/world/watch/cameras"],
         "Points3D:positions"

@@ -332,27 +332,30 @@ fn watch(
     };
     out.stderr.push_str(&watch_summary(&report, until_s, wall));
     // What a teleporting fleet of as many drones covers: the reference the watch is set
-    // against.
+    // against, on configurations sampled as finely as a static plan's (the replans sample
+    // more coarsely, for speed; the bound should not be lowered by that).
     let times: Vec<f64> = (0..)
         .map(|i| i as f64 * BOUND_EVERY_S)
         .take_while(|&t| t <= until_s)
         .collect();
-    let bound = argus_sim::bound::teleport(
-        scenario,
-        fleet.drones,
-        fleet.altitude,
-        &times,
-        watching.planner,
-    )
-    .map_err(CliError::input)?;
+    let reach = argus_sim::bound::Reach {
+        depot: fleet.depot,
+        speed_mps: fleet.speed_mps,
+    };
+    let fine = |s: &Scenario| {
+        argus_sim::surveil::sampled_planner(s, argus_core::PlanOptions::default().eps_a)
+    };
+    let bounds =
+        argus_sim::bound::bounds(scenario, fleet.drones, fleet.altitude, &times, &fine, reach)
+            .map_err(CliError::input)?;
     out.stderr
-        .push_str(&bound_summary(&report, &bound, fleet.drones, until_s));
+        .push_str(&bound_summary(&report, &bounds, fleet, until_s));
     if let Some(recording) = &args.record.sink(true) {
         let t0 = Instant::now();
         let rec = Recording::open(&recording.0, &scenario.name, recording.1)?;
         rec.scenario(scenario, None)?;
         rec.depot(fleet.depot)?;
-        rec.watch(scenario, &report, &bound, &out.stderr)?;
+        rec.watch(scenario, &report, &bounds, &out.stderr)?;
         rec.finish()?;
         out.stderr.push_str(&recorded(&recording.0, t0));
     }

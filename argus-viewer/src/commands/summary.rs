@@ -36,21 +36,30 @@ pub(crate) fn watch_summary(r: &SimReport, until_s: f64, wall_s: f64) -> String 
     text
 }
 
-/// The teleport bound of a watch ([`argus_sim::bound::teleport`]) and the fleet's coverage
-/// against it, both averaged over the watch.
+/// The teleport bounds of a watch ([`argus_sim::bound::bounds`]) and the fleet's coverage
+/// against each, all averaged over the watch.
 pub(crate) fn bound_summary(
     r: &SimReport,
-    bound: &[argus_sim::CoverageSample],
-    drones: usize,
+    bounds: &argus_sim::bound::Bounds,
+    fleet: &argus_core::model::Fleet,
     until_s: f64,
 ) -> String {
-    let mean = bound.iter().map(|b| b.fraction(r.targets)).sum::<f64>() / bound.len().max(1) as f64;
-    let fleet = r.coverage_fraction(0.0, until_s).unwrap_or(0.0);
+    let mean = |b: &[argus_sim::CoverageSample]| {
+        b.iter().map(|b| b.fraction(r.targets)).sum::<f64>() / b.len().max(1) as f64
+    };
+    let covered = r.coverage_fraction(0.0, until_s).unwrap_or(0.0);
+    let ratio = |m: f64| if m > 0.0 { covered / m } else { 0.0 };
+    let (all, near) = (mean(&bounds.teleport), mean(&bounds.within_reach));
     format!(
-        "teleport bound ({drones} drones at the best configurations for where the targets are, every {} s): {:.1} % on average; the fleet covers {:.2}× it\n",
+        "teleport bound ({} drones at the best configurations for where the targets are, every {} s): {:.1} % on average; the fleet covers {:.2}× it\n\
+         within reach of the depot (none farther than {} m/s has flown since 0 s): {:.1} % on average; the fleet covers {:.2}× it\n",
+        fleet.drones,
         super::simulate::BOUND_EVERY_S,
-        mean * 100.0,
-        if mean > 0.0 { fleet / mean } else { 0.0 }
+        all * 100.0,
+        ratio(all),
+        fleet.speed_mps,
+        near * 100.0,
+        ratio(near),
     )
 }
 

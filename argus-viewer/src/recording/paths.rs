@@ -30,6 +30,7 @@
 //!                               replan's horizon (sim_time)
 //! coverage                      fraction of the targets covered now (sim_time)
 //! coverage/bound                moving targets: the teleport bound's fraction (sim_time)
+//! coverage/reach                moving targets: that bound within reach of the depot (sim_time)
 //! drones/<d>/thrust/r0…r3       rotor thrusts, N
 //! drones/<d>/energy_j           energy spent, J
 //! drones/<d>/tracking_error_m   distance from the setpoint, m
@@ -60,6 +61,8 @@ pub const EVENTS: &str = "events";
 pub const COVERAGE: &str = "coverage";
 /// The teleport bound of a watch, as a fraction of the targets (sim_time).
 pub const COVERAGE_BOUND: &str = "coverage/bound";
+/// The teleport bound within reach of the depot (`argus_sim::bound::bounds`).
+pub const COVERAGE_REACH: &str = "coverage/reach";
 /// The configurations of the latest replan.
 pub const WATCH_CAMERAS: &str = "world/watch/cameras";
 /// Moving targets: each target's path over the replan's horizon, as the fleet predicted it.

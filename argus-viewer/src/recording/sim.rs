@@ -57,19 +57,24 @@ impl Recording {
         &self,
         s: &Scenario,
         r: &SimReport,
-        bound: &[argus_sim::CoverageSample],
+        bounds: &argus_sim::bound::Bounds,
         summary: &str,
     ) -> Result<(), CliError> {
         self.fleet(s, r)?;
         let rec = self.stream();
-        // The teleport bound beside the fleet's coverage.
-        send(
-            rec,
-            paths::COVERAGE_BOUND,
-            TimeColumn::new_duration_secs(SIM_TIME, bound.iter().map(|b| b.t)),
-            rerun::Scalars::new(bound.iter().map(|b| b.fraction(r.targets)))
-                .columns_of_unit_batches(),
-        )?;
+        // The teleport bounds beside the fleet's coverage.
+        for (path, bound) in [
+            (paths::COVERAGE_BOUND, &bounds.teleport),
+            (paths::COVERAGE_REACH, &bounds.within_reach),
+        ] {
+            send(
+                rec,
+                path,
+                TimeColumn::new_duration_secs(SIM_TIME, bound.iter().map(|b| b.t)),
+                rerun::Scalars::new(bound.iter().map(|b| b.fraction(r.targets)))
+                    .columns_of_unit_batches(),
+            )?;
+        }
         rec.log_static(
             paths::STATS,
             &rerun::TextDocument::from_markdown(format!(
