@@ -244,6 +244,20 @@ mod tests {
         }
     }
 
+    /// [`separate`] for flying drones on open ground with perfect estimates, none braking yet.
+    fn apart<const N: usize>(setpoints: &mut [Setpoint; N], motion: &[Option<(DVec3, DVec3)>; N]) {
+        apart_holding(setpoints, motion, &mut [None; N]);
+    }
+
+    /// [`apart`], with where the braking drones began to brake.
+    fn apart_holding<const N: usize>(
+        setpoints: &mut [Setpoint; N],
+        motion: &[Option<(DVec3, DVec3)>; N],
+        held: &mut [Option<DVec3>; N],
+    ) {
+        separate(setpoints, motion, &[true; N], &open_ground(), 0.0, held);
+    }
+
     #[test]
     fn of_two_drones_closing_one_steps_aside_and_the_other_brakes() {
         // d0 flies at 4 m/s towards d1, which hovers 2.5 m ahead; both setpoints lie ahead.
@@ -252,14 +266,7 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
             Some((DVec3::new(2.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut [None; 2],
-        );
+        apart(&mut setpoints, &motion);
         // d1 (the higher index) gives way: SEPARATION_M from d0's position 0.5 s ahead.
         let aside = setpoints[1].position - DVec3::new(2.0, 0.0, 4.0);
         assert!((aside.length() - SEPARATION_M).abs() < 1e-9, "{aside}");
@@ -274,14 +281,7 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(-0.2, 0.0, 0.0))),
             Some((DVec3::new(0.5, 0.0, 4.0), DVec3::ZERO)),
         ];
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut [None; 2],
-        );
+        apart(&mut setpoints, &motion);
         assert_eq!(setpoints[0].position, DVec3::new(-10.0, 0.0, 4.0));
     }
 
@@ -295,14 +295,7 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
             Some((DVec3::new(-5.0, 0.0, 4.0), DVec3::new(4.0, 0.0, 0.0))),
         ];
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut [None; 2],
-        );
+        apart(&mut setpoints, &motion);
         assert_eq!(setpoints[1].position, DVec3::new(-5.0, 0.0, 4.0));
         assert_eq!(setpoints[1].velocity, DVec3::ZERO);
         assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0));
@@ -313,14 +306,7 @@ mod tests {
                 Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
                 Some((from, DVec3::new(4.0, 0.0, 0.0))),
             ];
-            separate(
-                &mut setpoints,
-                &motion,
-                &[true, true],
-                &open_ground(),
-                0.0,
-                &mut [None; 2],
-            );
+            apart(&mut setpoints, &motion);
             assert_eq!(
                 setpoints[1].position,
                 DVec3::new(10.0, 0.0, 4.0),
@@ -341,37 +327,16 @@ mod tests {
             Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
             Some((start, DVec3::new(4.0, 0.0, 0.0))),
         ];
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut held,
-        );
+        apart_holding(&mut setpoints, &motion, &mut held);
         assert_eq!((setpoints[1].position, held[1]), (start, Some(start)));
         motion[1] = Some((DVec3::new(-4.9, 0.0, 4.0), DVec3::new(3.5, 0.0, 0.0)));
         setpoints[1] = at(-3.0, 4.0);
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut held,
-        );
+        apart_holding(&mut setpoints, &motion, &mut held);
         assert_eq!(setpoints[1].position, start);
         // Stopped, and no longer in conflict, it is let go.
         motion[1] = Some((DVec3::new(-4.9, 0.0, 4.0), DVec3::ZERO));
         setpoints[1] = at(-4.9, 0.0);
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true, true],
-            &open_ground(),
-            0.0,
-            &mut held,
-        );
+        apart_holding(&mut setpoints, &motion, &mut held);
         assert_eq!(held, [None, None]);
         assert_eq!(setpoints[1].position, DVec3::new(-4.9, 0.0, 4.0));
     }
@@ -386,14 +351,7 @@ mod tests {
                 Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(3.0, 0.0, 0.0))),
                 Some((DVec3::new(gap, 0.0, 4.0), DVec3::new(-3.0, 0.0, 0.0))),
             ];
-            separate(
-                &mut setpoints,
-                &motion,
-                &[true, true],
-                &open_ground(),
-                0.0,
-                &mut [None; 2],
-            );
+            apart(&mut setpoints, &motion);
             // 4 m apart their look-ahead positions conflict too; d1, too fast to step aside,
             // stops first.
             assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 4.0), "{gap} m");
@@ -407,14 +365,7 @@ mod tests {
         // either alone puts it 0.8 m from the other. It goes where it is clear of both.
         let mut setpoints = [at(0.0, 0.0), at(2.0, 0.0), at(1.0, 0.0)];
         let motion = [0.0, 2.0, 1.0].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true; 3],
-            &open_ground(),
-            0.0,
-            &mut [None; 3],
-        );
+        apart(&mut setpoints, &motion);
         for (j, m) in motion.iter().take(2).enumerate() {
             let apart = setpoints[2].position - m.unwrap().0;
             assert!(
@@ -432,14 +383,7 @@ mod tests {
         // crosses nor passes d0 nearer than it is now.
         let mut setpoints = [at(0.0, 0.0), at(1.0, 0.0), at(2.1, 0.0)];
         let motion = [0.0, 1.0, 2.1].map(|x| Some((DVec3::new(x, 0.0, 4.0), DVec3::ZERO)));
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true; 3],
-            &open_ground(),
-            0.0,
-            &mut [None; 3],
-        );
+        apart(&mut setpoints, &motion);
         let (from, to) = (DVec3::new(1.0, 0.0, 4.0), setpoints[1].position);
         let way = Segment::new(from.truncate(), to.truncate());
         let gap = point_segment_distance(glam::DVec2::ZERO, &way);

@@ -210,28 +210,47 @@ fn walkers_in_straight_lines_are_covered_once_the_drones_have_arrived() {
     assert!(fraction >= 0.95, "{fraction} from {settled} s on");
 }
 
+/// The walking plaza of `seed`, watched by `drones` replanning every 2 s for `until_s` in
+/// `environment`; the collisions.
+fn walking_plaza_in(
+    seed: u64,
+    environment: argus_sim::Environment,
+    drones: usize,
+    until_s: f64,
+) -> Vec<(usize, String)> {
+    let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
+        seed,
+        walk_mps: Some(0.8),
+        ..Default::default()
+    })
+    .unwrap();
+    let s = argus_core::file::validate_scenario(&f, "walk").unwrap();
+    let o = SimOptions {
+        duration_s: 2.0 * until_s,
+        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
+    };
+    watch(&s, drones, 2.0, until_s, &o).collisions
+}
+
+/// An environment with this GNSS σ (none at 0) and wind (mean east, north, gusts; m/s).
+fn windy(gnss_m: f64, [east, north, gust]: [f64; 3]) -> argus_sim::Environment {
+    let mut environment = argus_sim::Environment::CALM;
+    if gnss_m > 0.0 {
+        environment = environment.with_gnss(gnss_m);
+    }
+    environment.wind_mps = glam::DVec3::new(east, north, 0.0);
+    environment.gust_sigma_mps = gust;
+    environment
+}
+
 #[test]
 fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
     // The walking plaza of seed 2, ten drones on an estimate off by σ = 1 m in a 5 m/s east
     // wind with gusts: the moves keep the estimate's error bound clear as well as the braking
     // distance, and no drone touches a building (one did at 24 s when they kept only the
     // latter).
-    let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
-        seed: 2,
-        walk_mps: Some(0.8),
-        ..Default::default()
-    })
-    .unwrap();
-    let s = argus_core::file::validate_scenario(&f, "walk-2").unwrap();
-    let mut environment = argus_sim::Environment::CALM.with_gnss(1.0);
-    environment.wind_mps = glam::DVec3::new(5.0, 0.0, 0.0);
-    environment.gust_sigma_mps = 1.5;
-    let o = SimOptions {
-        duration_s: 60.0,
-        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
-    };
-    let r = watch(&s, 10, 2.0, 30.0, &o);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    let collisions = walking_plaza_in(2, windy(1.0, [5.0, 0.0, 1.5]), 10, 30.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
 }
 
 #[test]
@@ -241,20 +260,6 @@ fn in_a_strong_gusty_wind_twenty_drones_keep_apart() {
     // them on into each other (d6 and d7 touched at 13.4 s); braking, they now hold where they
     // began to, both count each other's way to a stop, and the integral action does not wind
     // up on the lag behind a moving setpoint (a drone overshot its stop into a wall).
-    let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
-        seed: 3,
-        walk_mps: Some(0.8),
-        ..Default::default()
-    })
-    .unwrap();
-    let s = argus_core::file::validate_scenario(&f, "walk-3").unwrap();
-    let mut environment = argus_sim::Environment::CALM;
-    environment.wind_mps = glam::DVec3::new(6.0, 2.0, 0.0);
-    environment.gust_sigma_mps = 2.0;
-    let o = SimOptions {
-        duration_s: 40.0,
-        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
-    };
-    let r = watch(&s, 20, 2.0, 20.0, &o);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    let collisions = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 20.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
 }
