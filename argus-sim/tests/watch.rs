@@ -257,9 +257,9 @@ fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
 fn in_a_strong_gusty_wind_twenty_drones_keep_apart() {
     // The walking plaza of seed 3, twenty drones in a 6 m/s wind with 2 m/s gusts. Two drones
     // closing at each other braked where they had got to at every step, so the gusts pushed
-    // them on into each other (d6 and d7 touched at 13.4 s); braking, they now hold where they
-    // began to, both count each other's way to a stop, and the integral action does not wind
-    // up on the lag behind a moving setpoint (a drone overshot its stop into a wall).
-    let collisions = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 20.0);
+    // them on into each other (d10 and d14 touched at 31.8 s); braking, they now hold where
+    // they began to, both count each other's way to a stop, and the integral action does not
+    // wind up on the lag behind a moving setpoint (a drone overshot its stop into a wall).
+    let collisions = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 35.0);
     assert!(collisions.is_empty(), "{collisions:?}");
 }
