@@ -18,17 +18,18 @@ pub struct Gains {
     /// Yaw natural frequency, Hz (yaw authority comes from rotor drag, far weaker than roll
     /// and pitch).
     pub yaw_hz: f64,
-    /// Integral gain on the position error, 1/s³ (as `kx` is 1/s²): 0, the default, flies
-    /// without integral action, which still air does not need; [`Gains::windy`] sets it so
-    /// that a steady wind leaves no offset.
-    pub ki: f64,
+    /// Time constant of the disturbance observer, s
+    /// ([`crate::disturbance::DisturbanceObserver`]), whose estimate of the wind's force the
+    /// controller cancels: 0, the default, flies without one, which still air does not need;
+    /// [`Gains::windy`] sets [`crate::disturbance::OBSERVER_TAU_S`].
+    pub observer_tau_s: f64,
 }
 
 impl Gains {
-    /// The default gains with integral action (`ki` 2), for flights in wind.
+    /// The default gains with the disturbance observer, for flights in wind.
     pub fn windy() -> Self {
         Gains {
-            ki: 2.0,
+            observer_tau_s: crate::disturbance::OBSERVER_TAU_S,
             ..Gains::default()
         }
     }
@@ -42,7 +43,7 @@ impl Default for Gains {
             attitude_hz: 3.0,
             damping: 0.9,
             yaw_hz: 1.0,
-            ki: 0.0,
+            observer_tau_s: 0.0,
         }
     }
 }

@@ -108,6 +108,14 @@ pub(crate) fn motors_on(phase: &Phase, tasks: &[Task]) -> bool {
     }
 }
 
+/// Whether a drone in `phase` with these `tasks` is landing ([`Task::Land`]).
+pub(crate) fn landing(phase: &Phase, tasks: &[Task]) -> bool {
+    match phase {
+        Phase::Task { i, .. } => matches!(tasks.get(*i), Some(Task::Land)),
+        _ => false,
+    }
+}
+
 /// Whether a drone in `phase` with these `tasks` is on a transit ([`Task::Fly`]).
 pub(crate) fn in_transit(phase: &Phase, tasks: &[Task]) -> bool {
     match phase {

@@ -179,6 +179,18 @@ impl Environment {
         GNSS_SIGMAS * self.gnss_sigma_m
     }
 
+    /// How far a drone's true altitude may be from its estimate: [`GNSS_SIGMAS`] standard
+    /// deviations of the vertical GNSS error, m (0 with a perfect estimate).
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// assert_eq!(Environment::CALM.vertical_error_bound_m(), 0.0);
+    /// assert_eq!(Environment::gnss(1.0).vertical_error_bound_m(), 2.0);
+    /// ```
+    pub fn vertical_error_bound_m(&self) -> f64 {
+        GNSS_SIGMAS * self.gnss_vertical_sigma_m
+    }
+
     /// The environment `fleet.environment` describes, calm without one.
     pub fn of(fleet: &argus_core::model::Fleet) -> Environment {
         fleet
@@ -220,7 +232,7 @@ impl Environment {
         }
     }
 
-    /// Whether the air moves (the controller then needs integral action).
+    /// Whether the air moves (the controller then cancels the disturbance it observes).
     pub fn windy(&self) -> bool {
         self.wind_mps != DVec3::ZERO || self.gust_sigma_mps > 0.0
     }

@@ -4,7 +4,8 @@
 //! - [`vehicle`]: the quadrotor's parameters (AR.Drone-2.0-like defaults), rotor mixing, motor
 //!   lag, and a momentum-theory power model calibrated to the paper's 61.125 W hover;
 //! - [`controller`]: a geometric SE(3) tracking controller (Lee et al.) with speed and tilt
-//!   saturation;
+//!   saturation; in wind it cancels what a [`disturbance`] observer estimates of the wind's
+//!   force;
 //! - [`mission`]: each drone's tasks: transits, captures, landing, battery swaps between
 //!   sorties;
 //! - [`export`]: the same missions for PX4 and ArduPilot (QGroundControl `.plan`, QGC WPL);
@@ -53,6 +54,7 @@ pub mod bound;
 pub mod checker;
 pub mod controller;
 pub mod detour;
+pub mod disturbance;
 mod drone;
 pub mod environment;
 mod error;

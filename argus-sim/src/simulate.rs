@@ -5,7 +5,8 @@
 
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
-use crate::drone::{advance, en_route, in_transit, motors_on, Moment, Phase, Truth};
+use crate::disturbance::DisturbanceObserver;
+use crate::drone::{advance, en_route, in_transit, landing, motors_on, Moment, Phase, Truth};
 use crate::environment::Disturbances;
 use crate::error::MissionError;
 use crate::fleet::Fleet;
@@ -24,11 +25,8 @@ use argus_core::Scenario;
 use glam::{DMat3, DQuat, DVec3};
 use std::collections::BTreeSet;
 
-/// The largest position-error integral of the integral action, m·s: a bound against wind-up.
-const INTEGRAL_LIMIT_M_S: f64 = 5.0;
-
-/// The integral action integrates while the drone moves slower than this, m/s.
-const SETTLED_MPS: f64 = 0.5;
+/// A drone is clear of the ground, for its disturbance observer, this far above it, m.
+const AIRBORNE_M: f64 = 0.5;
 
 /// Fly `plan`'s routes in `scenario`.
 ///
@@ -140,6 +138,9 @@ fn run(
         let t = step as f64 * run.dt;
         if scenario.moving() {
             scenario.place_targets(t, &mut run.now.targets);
+            if let Some((base, now)) = &mut run.solid {
+                base.place_targets(t, &mut now.targets);
+            }
             run.world.move_targets(scenario, t);
         }
         run.fail_drones(t, &mut mode)?;
@@ -198,15 +199,21 @@ struct Run<'a> {
     /// actual poses by the exact predicate: the tolerance was the planner's margin for the
     /// error the flight itself now supplies).
     now: Scenario,
+    /// The scene as a drone flying on its estimate must keep clear of it: every obstacle and
+    /// target raised by the estimate's vertical error bound
+    /// ([`crate::Environment::vertical_error_bound_m`]), as the base the targets are placed
+    /// from and as the scene now. Every decision (replans, moves, giving way) is taken on it,
+    /// every shot checked on [`Run::now`]; `None` with a perfect vertical estimate.
+    solid: Option<(Scenario, Scenario)>,
     /// Per drone: its tasks, what it does now, its setpoint, gimbal tilt, rotor thrusts (N),
-    /// energy spent (J) and the integral of its position error (m·s).
+    /// energy spent (J) and the disturbance it estimates.
     tasks: Vec<Vec<Task>>,
     phase: Vec<Phase>,
     setpoints: Vec<Setpoint>,
     tilt: Vec<f64>,
     thrusts: Vec<[f64; 4]>,
     energy: Vec<f64>,
-    integral: Vec<DVec3>,
+    disturbance: Vec<DisturbanceObserver>,
     /// Where each braking drone began to brake (see [`separate`]).
     held: Vec<Option<DVec3>>,
     /// What each drone has touched already (a contact is logged once).
@@ -231,6 +238,10 @@ impl<'a> Run<'a> {
             world: World::new(scenario, o, n),
             disturbances: Disturbances::new(o.environment, n),
             now: scenario.with_tolerance(argus_core::model::PoseTolerance::default()),
+            solid: raised(scenario, o.environment.vertical_error_bound_m()).map(|base| {
+                let now = base.with_tolerance(argus_core::model::PoseTolerance::default());
+                (base, now)
+            }),
             tasks,
             phase: vec![Phase::Ready; n],
             setpoints: (0..n)
@@ -243,7 +254,7 @@ impl<'a> Run<'a> {
             tilt: vec![0.0; n],
             thrusts: vec![[0.0; 4]; n],
             energy: vec![0.0; n],
-            integral: vec![DVec3::ZERO; n],
+            disturbance: vec![DisturbanceObserver::default(); n],
             held: vec![None; n],
             touching: BTreeSet::new(),
             observer: Observer::default(),
@@ -310,8 +321,8 @@ impl<'a> Run<'a> {
                     let home = self.o.pads().of(k);
                     let from = self.setpoints[k].position;
                     let clearance = self.o.environment.clearance_m();
-                    self.tasks[k] =
-                        homeward(&self.now, from, home, self.o.altitude, (k, n), clearance)?;
+                    let seen = decided_on(&self.solid, &self.now);
+                    self.tasks[k] = homeward(seen, from, home, self.o.altitude, (k, n), clearance)?;
                     self.phase[k] = Phase::Task {
                         i: 0,
                         since: t,
@@ -329,7 +340,8 @@ impl<'a> Run<'a> {
             // Plan for where the targets will be once a drone sent now is there, as their
             // observed motion predicts.
             let seen = self.observer.last_seen().unwrap_or(t);
-            let ahead = self.observer.predicted(&self.now, t - seen + LEAD_S);
+            let solid = decided_on(&self.solid, &self.now);
+            let ahead = self.observer.predicted(solid, t - seen + LEAD_S);
             let sets = (s.planner)(&ahead).map_err(|e| MissionError::Replan {
                 t,
                 message: e.to_string(),
@@ -362,7 +374,8 @@ impl<'a> Run<'a> {
     /// watch has.
     fn refine(&mut self, t: f64) {
         let seen = self.observer.last_seen().unwrap_or(t);
-        let mut ahead = self.observer.predicted(&self.now, t - seen + REFINE_S);
+        let solid = decided_on(&self.solid, &self.now);
+        let mut ahead = self.observer.predicted(solid, t - seen + REFINE_S);
         ahead.camera = REFINE_MARGIN.narrow(&ahead.camera);
         let mut claimed = vec![false; ahead.targets.len()];
         let mut held: Vec<&mut Watch> = Vec::new();
@@ -448,7 +461,7 @@ impl<'a> Run<'a> {
                 yaw_now,
                 o: self.o,
                 plan,
-                now: &self.now,
+                now: decided_on(&self.solid, &self.now),
                 energy_j: self.energy[k],
             };
             advance(
@@ -500,7 +513,7 @@ impl<'a> Run<'a> {
                 &mut self.setpoints,
                 &motion,
                 &flying,
-                &self.now,
+                decided_on(&self.solid, &self.now),
                 o.environment.relative_error_m(),
                 &mut self.held,
             );
@@ -518,27 +531,36 @@ impl<'a> Run<'a> {
                     self.tilt[k],
                 ));
                 let mut sp = self.setpoints[k];
-                if o.gains.ki > 0.0 {
-                    // Integral action, as a bias of the position setpoint: a steady wind
-                    // leaves no offset. It integrates only while the drone hovers where the
-                    // setpoint holds still: the lag behind a moving setpoint, or the overshoot
-                    // past one that stopped, would wind it up, and the bias would carry the
-                    // drone on by as much once the setpoint holds (into a wall or a drone).
-                    if sp.velocity == DVec3::ZERO && state.velocity.length() < SETTLED_MPS {
-                        self.integral[k] = (self.integral[k] + (state.position - sp.position) * dt)
-                            .clamp_length_max(INTEGRAL_LIMIT_M_S);
+                if o.gains.observer_tau_s > 0.0 {
+                    // Cancel the disturbance observed, as a bias of the position setpoint (the
+                    // position loop's force is `m·kx` per metre).
+                    // It learns only while the drone is clear of the ground and not landing:
+                    // the ground's push on a drone that touches it is no wind, and cancelling
+                    // it slid one along the ground into a kiosk. Landing, it keeps cancelling
+                    // the wind it learnt aloft.
+                    let d = &mut self.disturbance[k];
+                    let aloft = actual.position.z > v.radius_m + AIRBORNE_M
+                        && !landing(&self.phase[k], &self.tasks[k]);
+                    if aloft {
+                        d.observe(state.velocity, v.mass_kg, dt, o.gains.observer_tau_s);
                     }
-                    sp.position -= self.integral[k] * (o.gains.ki / o.gains.kx);
+                    sp.position -= d.force() / (v.mass_kg * o.gains.kx);
                 }
                 control(v, &o.gains, &state, &sp)
             } else {
-                // On the ground the integral action starts afresh for the next take-off.
-                self.integral[k] = DVec3::ZERO;
+                // On the ground the observer starts afresh for the next take-off.
+                self.disturbance[k].reset();
                 [0.0; 4]
             };
             self.thrusts[k] = v.motor_step(self.thrusts[k], command, dt);
             self.energy[k] += v.power_w(self.thrusts[k]) * dt;
             let (f, m) = v.wrench(self.thrusts[k]);
+            if flying[k] {
+                // What the drone knows of the step: its velocity and its thrust, along its
+                // attitude as estimated.
+                self.disturbance[k]
+                    .pushed(state.velocity, state.attitude * DVec3::new(0.0, 0.0, f));
+            }
             let r = *self.world.drone(k).rotation();
             // Drag acts on the airspeed; a drone on the ground is held there, out of the wind.
             let air = if flying[k] {
@@ -624,4 +646,25 @@ impl<'a> Run<'a> {
             covered: self.report.coverage.last().map_or(0, |c| c.covered.len()),
         }
     }
+}
+
+/// The scene a flight's decisions are taken on: the raised one (`Run::solid`), else `now`.
+fn decided_on<'s>(solid: &'s Option<(Scenario, Scenario)>, now: &'s Scenario) -> &'s Scenario {
+    solid.as_ref().map_or(now, |(_, raised)| raised)
+}
+
+/// `scenario` with every obstacle of bounded height and every target raised by `by` metres
+/// (a drone whose altitude estimate may read `by` too high keeps clear of them so); `None`
+/// for `by` = 0.
+fn raised(scenario: &Scenario, by: f64) -> Option<Scenario> {
+    (by > 0.0).then(|| {
+        let mut s = scenario.clone();
+        for o in &mut s.obstacles {
+            o.height = o.height.map(|h| h + by);
+        }
+        for t in &mut s.targets {
+            t.height = t.height.map(|h| h + by);
+        }
+        s
+    })
 }

@@ -255,11 +255,21 @@ fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
 
 #[test]
 fn in_a_strong_gusty_wind_twenty_drones_keep_apart() {
-    // The walking plaza of seed 3, twenty drones in a 6 m/s wind with 2 m/s gusts. Two drones
-    // closing at each other braked where they had got to at every step, so the gusts pushed
-    // them on into each other (d10 and d14 touched at 31.8 s); braking, they now hold where
-    // they began to, both count each other's way to a stop, and the integral action does not
-    // wind up on the lag behind a moving setpoint (a drone overshot its stop into a wall).
+    // The walking plaza of seed 3, twenty drones in a 6 m/s wind with 2 m/s gusts, where d10
+    // and d14 touched at 31.8 s when two drones closing at each other braked where they had
+    // got to at every step (the gusts pushed them on into each other) and integral action
+    // wound up on the lag behind moving setpoints. Braking drones now hold where they began
+    // to (`setpoint::tests` has that rule), and a disturbance observer cancels the wind.
     let collisions = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 35.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
+}
+
+#[test]
+fn on_a_gnss_estimate_the_watch_keeps_its_vertical_error_clear_of_kiosks() {
+    // The walking plaza of seed 4, ten drones on an estimate off by σ = 1 m (0.5 m vertically)
+    // in a 5 m/s wind with gusts: d6, its altitude estimate reading 1 m high, flew into kiosk4
+    // at 115.5 s while moves kept 1 m above it. Every decision now takes the scene with
+    // obstacles and people raised by the vertical error bound (2 m).
+    let collisions = walking_plaza_in(4, windy(1.0, [5.0, 0.0, 1.5]), 10, 120.0);
     assert!(collisions.is_empty(), "{collisions:?}");
 }
