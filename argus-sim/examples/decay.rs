@@ -10,7 +10,7 @@
 use argus_sim::checker::Checker;
 use argus_sim::path::CLEARANCE_M;
 use argus_sim::refine::{refine_all, REFINE_MARGIN, REFINE_S};
-use argus_sim::surveil::{choose, offers, sampled_planner};
+use argus_sim::surveil::{choose, offers, static_planner};
 use argus_sim::watch::Watch;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -34,12 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.place_targets(t, &mut now.targets);
         let checker = Checker::new(&now);
         if t >= next {
-            let mut all = offers(
-                &sampled_planner(&now, argus_core::PlanOptions::default().eps_a)?,
-                &now,
-                s.altitudes.min,
-                CLEARANCE_M,
-            );
+            let mut all = offers(&static_planner(&now)?, &now, s.altitudes.min, CLEARANCE_M);
             for o in &mut all {
                 o.covers = checker.covered(o.position, o.yaw, o.tilt);
             }

@@ -1,10 +1,10 @@
 //! An upper bound to set a watching fleet against: a *teleporting* fleet that at every sample
 //! time stands at the best `k` configurations for where the targets are then — a planner's
-//! configurations (`argus simulate` samples them as finely as a static plan does, not as
-//! coarsely as its replans, [`crate::surveil::WATCH_EPS_A`]), each one's cover recomputed by
-//! the exact predicate for the real camera, `k` of them chosen greedily ([`choose`]). No real fleet does better than the
-//! greedy choice of the same configurations without flying; greedy set cover is within
-//! `1 − 1/e` of the best `k` of them.
+//! configurations (`argus simulate` takes [`crate::surveil::static_planner`]'s, sampled as
+//! finely as a static plan, not as coarsely as the replans), each one's cover recomputed by
+//! the exact predicate for the real camera, `k` of them chosen greedily ([`choose`]). No real
+//! fleet does better than the greedy choice of the same configurations without flying; greedy
+//! set cover is within `1 − 1/e` of the best `k` of them.
 
 use crate::checker::Checker;
 use crate::path::CLEARANCE_M;

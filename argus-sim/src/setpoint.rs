@@ -92,11 +92,11 @@ pub(crate) fn separate(
         let Some(here) = positions[k].filter(|_| flying[k]) else {
             continue;
         };
-        let others = |j: usize| positions[j].filter(|_| j != k && flying[j]);
         if braked[k] {
             // Too fast to step aside: it stops first.
             continue;
         }
+        let others = |j: usize| positions[j].filter(|_| j != k && flying[j]);
         let conflicts: Vec<usize> = (0..k)
             .filter(|&j| {
                 others(j).is_some_and(|there| {

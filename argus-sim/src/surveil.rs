@@ -57,6 +57,13 @@ pub fn default_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
 /// ([`crate::refine`]) moves the drones off the sampled poses anyway.
 pub const WATCH_EPS_A: f64 = 0.2;
 
+/// [`sampled_planner`] as finely as a static plan samples (`argus_core::PlanOptions`'
+/// default `eps_a`): the configurations the teleport bound ([`crate::bound`]) stands at, so
+/// that the replans' coarser [`WATCH_EPS_A`] cannot lower it.
+pub fn static_planner(s: &Scenario) -> Result<SetSystem, PlanError> {
+    sampled_planner(s, argus_core::PlanOptions::default().eps_a)
+}
+
 /// [`default_planner`] with the BCPF boundaries sampled every `eps_a` radians.
 ///
 /// ```

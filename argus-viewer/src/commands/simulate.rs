@@ -342,12 +342,15 @@ fn watch(
         depot: fleet.depot,
         speed_mps: fleet.speed_mps,
     };
-    let fine = |s: &Scenario| {
-        argus_sim::surveil::sampled_planner(s, argus_core::PlanOptions::default().eps_a)
-    };
-    let bounds =
-        argus_sim::bound::bounds(scenario, fleet.drones, fleet.altitude, &times, &fine, reach)
-            .map_err(CliError::input)?;
+    let bounds = argus_sim::bound::bounds(
+        scenario,
+        fleet.drones,
+        fleet.altitude,
+        &times,
+        &argus_sim::surveil::static_planner,
+        reach,
+    )
+    .map_err(CliError::input)?;
     out.stderr
         .push_str(&bound_summary(&report, &bounds, fleet, until_s));
     if let Some(recording) = &args.record.sink(true) {
