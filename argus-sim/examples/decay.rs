@@ -3,7 +3,10 @@
 //! them) every `R` seconds and, each second between, stays put (`static`), follows its
 //! targets as a formation (`follow`, [`Watch::follow`]) or searches about itself within what a
 //! drone flies in a second (`refine`, [`refine_all`], as the watching drones do). Prints the
-//! mean share of the targets covered over the first 120 s, sampled each second:
+//! mean share of the targets covered over the first 120 s, sampled each second, and how far
+//! the teleported configurations dissolve whatever a drone does: of each one's targets, the
+//! share some single configuration of the scene at each second still covers together (the
+//! best of the fine planner's, anywhere), against the share the fleet keeps in view:
 //!
 //! `cargo run --release -p argus-sim --example decay -- datasets/plaza-walk.json 20 10 refine`
 
@@ -28,20 +31,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut now = s.with_tolerance(argus_core::model::PoseTolerance::default());
     let n = now.targets.len();
     let (mut watches, mut next, mut sum) = (Vec::<Watch>::new(), 0.0, 0.0);
+    // Each teleported configuration's targets, and over the seconds after the teleports the
+    // sum of their sizes, of what the fleet keeps of them and of what one pose could.
+    let (mut sets, mut size, mut kept, mut together) = (Vec::<Vec<usize>>::new(), 0, 0, 0);
     let steps = 120;
     for step in 0..steps {
         let t = step as f64;
         s.place_targets(t, &mut now.targets);
         let checker = Checker::new(&now);
+        let mut all = offers(&static_planner(&now)?, &now, s.altitudes.min, CLEARANCE_M);
+        for o in &mut all {
+            o.covers = checker.covered(o.position, o.yaw, o.tilt);
+        }
         if t >= next {
-            let mut all = offers(&static_planner(&now)?, &now, s.altitudes.min, CLEARANCE_M);
-            for o in &mut all {
-                o.covers = checker.covered(o.position, o.yaw, o.tilt);
-            }
             watches = choose(&all, n, k)
                 .into_iter()
                 .map(|c| all[c].watch(&now, t, 0.0))
                 .collect();
+            sets = watches.iter().map(|w| w.targets.clone()).collect();
             next += r;
         } else if mode == "refine" {
             let mut narrowed = now.clone();
@@ -65,9 +72,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         let mut covered = vec![false; n];
-        for w in &watches {
-            for x in checker.covered(w.position, w.yaw, w.tilt) {
+        for (w, set) in watches.iter().zip(&sets) {
+            let seen = checker.covered(w.position, w.yaw, w.tilt);
+            for &x in &seen {
                 covered[x] = true;
+            }
+            if t > next - r + 1e-9 {
+                let of = |covers: &[usize]| set.iter().filter(|x| covers.contains(x)).count();
+                size += set.len();
+                kept += of(&seen);
+                together += all.iter().map(|o| of(&o.covers)).max().unwrap_or(0);
             }
         }
         sum += covered.iter().filter(|&&c| c).count() as f64 / n as f64;
@@ -76,5 +90,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "{k} drones teleported every {r} s, {mode} between: {:.1} % covered on average",
         100.0 * sum / steps as f64
     );
+    if size > 0 {
+        println!(
+            "of each configuration's targets, over the seconds after its teleport: {:.1} % kept \
+             in view, {:.1} % still covered together by some one configuration",
+            100.0 * kept as f64 / size as f64,
+            100.0 * together as f64 / size as f64
+        );
+    }
     Ok(())
 }
