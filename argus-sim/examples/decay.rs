@@ -43,7 +43,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for o in &mut all {
             o.covers = checker.covered(o.position, o.yaw, o.tilt);
         }
-        if t >= next {
+        let teleport = t >= next;
+        if teleport {
             watches = choose(&all, n, k)
                 .into_iter()
                 .map(|c| all[c].watch(&now, t, 0.0))
@@ -77,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for &x in &seen {
                 covered[x] = true;
             }
-            if t > next - r + 1e-9 {
+            if !teleport {
                 let of = |covers: &[usize]| set.iter().filter(|x| covers.contains(x)).count();
                 size += set.len();
                 kept += of(&seen);
