@@ -179,7 +179,7 @@ pub fn tasks_to(
     let mut tasks = Vec::new();
     if let Some(points) = approach_to(now, from, w.position, w.clearance_m, layer, detours)? {
         if !points.is_empty() {
-            tasks.push(Task::Fly(points));
+            tasks.push(Task::Fly { from, points });
         }
     }
     tasks.push(Task::Track(Box::new(w)));

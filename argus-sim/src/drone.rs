@@ -119,7 +119,7 @@ pub(crate) fn landing(phase: &Phase, tasks: &[Task]) -> bool {
 /// Whether a drone in `phase` with these `tasks` is on a transit ([`Task::Fly`]).
 pub(crate) fn in_transit(phase: &Phase, tasks: &[Task]) -> bool {
     match phase {
-        Phase::Task { i, .. } => matches!(tasks.get(*i), Some(Task::Fly(_))),
+        Phase::Task { i, .. } => matches!(tasks.get(*i), Some(Task::Fly { .. })),
         _ => false,
     }
 }
@@ -131,7 +131,7 @@ pub(crate) fn in_transit(phase: &Phase, tasks: &[Task]) -> bool {
 pub(crate) fn en_route(phase: &Phase, tasks: &[Task], at: DVec3, now: &Scenario) -> bool {
     match phase {
         Phase::Task { i, .. } => match tasks.get(*i) {
-            Some(Task::Fly(_)) => true,
+            Some(Task::Fly { .. }) => true,
             Some(Task::Track(w)) => w.follow(now, at).0.distance(at) > TRACK_RADIUS_M,
             _ => false,
         },
@@ -141,7 +141,7 @@ pub(crate) fn en_route(phase: &Phase, tasks: &[Task], at: DVec3, now: &Scenario)
 
 /// Move drone `m.k`'s mission on by one step: pick the setpoint, detect arrival, capture.
 pub(crate) fn advance(
-    tasks: &[Task],
+    tasks: &mut [Task],
     phase: &mut Phase,
     sp: &mut Setpoint,
     tilt: &mut f64,
@@ -203,16 +203,15 @@ pub(crate) fn advance(
                     leg: 0,
                 };
                 match task {
-                    Task::Fly(points) => {
+                    Task::Fly { from, points } => {
                         let goal = points[leg];
-                        // Back onto the path between its points, which is what was checked
-                        // clear: keeping flying drones apart may have set the setpoint aside
-                        // for a step, and the way on from there is not.
-                        if leg > 0 {
-                            let on_path = closest_on_segment(points[leg - 1], goal, sp.position);
-                            if on_path.distance(sp.position) > ON_PATH_M {
-                                sp.position = on_path;
-                            }
+                        // Back onto the leg, which is what was checked clear: keeping flying
+                        // drones apart may have set the setpoint aside for a step, and the way
+                        // on from there is not.
+                        let start = if leg == 0 { *from } else { points[leg - 1] };
+                        let on_path = closest_on_segment(start, goal, sp.position);
+                        if on_path.distance(sp.position) > ON_PATH_M {
+                            sp.position = on_path;
                         }
                         // In wind, the setpoint waits for a drone that lags it (a headwind
                         // beyond what the tilt can hold), so that it never cuts a corner of
@@ -342,6 +341,10 @@ pub(crate) fn advance(
                         }
                         sp.position = state.position;
                         sp.velocity = DVec3::ZERO;
+                        // The transit after it starts there too, not on the pad's centre.
+                        if let Some(Task::Fly { from, .. }) = tasks.get_mut(i + 1) {
+                            *from = sp.position;
+                        }
                         take_off(report, format!("d{} takes off on a fresh battery", k + 1));
                         *phase = next;
                     }
@@ -385,5 +388,134 @@ pub(crate) fn advance(
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argus_core::Camera;
+    use glam::DMat3;
+
+    /// One step of a drone on `tasks` with its setpoint at `at`, estimate and truth there too.
+    fn step(tasks: &mut [Task], leg: usize, at: DVec3) -> Setpoint {
+        let scene = Scenario {
+            name: "open".into(),
+            camera: Camera::new_deg(90.0, 10.0),
+            targets: vec![],
+            obstacles: vec![],
+            fleet: None,
+            altitudes: Default::default(),
+            tracks: Vec::new(),
+            origin: None,
+        };
+        let plan = Plan {
+            format: argus_core::file::PLAN_FORMAT.into(),
+            scenario: scene.name.clone(),
+            origin: None,
+            method: String::new(),
+            cameras: Vec::new(),
+            uncoverable: Vec::new(),
+            stats: Default::default(),
+            routes: Vec::new(),
+            tolerance: None,
+        };
+        let state = State {
+            position: at,
+            velocity: DVec3::ZERO,
+            attitude: DMat3::IDENTITY,
+            rate: DVec3::ZERO,
+        };
+        let actual = Truth {
+            position: at,
+            velocity: DVec3::ZERO,
+            heading_error: 0.0,
+        };
+        let o = SimOptions::default();
+        let m = Moment {
+            t: 1.0,
+            dt: 0.01,
+            k: 0,
+            state: &state,
+            actual: &actual,
+            yaw_now: 0.0,
+            o: &o,
+            plan: &plan,
+            now: &scene,
+            energy_j: 0.0,
+        };
+        let mut sp = Setpoint {
+            position: at,
+            velocity: DVec3::ZERO,
+            yaw: 0.0,
+        };
+        let mut phase = Phase::Task {
+            i: 0,
+            since: 0.0,
+            leg,
+        };
+        advance(
+            tasks,
+            &mut phase,
+            &mut sp,
+            &mut 0.0,
+            &m,
+            &mut SimReport::default(),
+        );
+        sp
+    }
+
+    fn fly() -> Vec<Task> {
+        vec![Task::Fly {
+            from: DVec3::new(0.0, 0.0, 5.0),
+            points: vec![DVec3::new(10.0, 0.0, 5.0), DVec3::new(10.0, 10.0, 5.0)],
+        }]
+    }
+
+    #[test]
+    fn a_setpoint_set_aside_on_the_first_leg_goes_back_onto_it() {
+        // Set 2 m aside from the leg from `from` to the first point (y = 0).
+        let sp = step(&mut fly(), 0, DVec3::new(3.0, 2.0, 5.0));
+        assert!(sp.position.y.abs() < 1e-9, "{}", sp.position);
+        assert!(
+            sp.position.x > 3.0 && sp.position.x < 3.1,
+            "{}",
+            sp.position
+        );
+    }
+
+    #[test]
+    fn a_setpoint_set_aside_on_a_later_leg_goes_back_onto_it() {
+        // Set 2 m aside from the second leg (x = 10).
+        let sp = step(&mut fly(), 1, DVec3::new(12.0, 4.0, 5.0));
+        assert!((sp.position.x - 10.0).abs() < 1e-9, "{}", sp.position);
+        assert!(
+            sp.position.y > 4.0 && sp.position.y < 4.1,
+            "{}",
+            sp.position
+        );
+    }
+
+    #[test]
+    fn after_a_battery_swap_the_transit_starts_where_the_drone_stands() {
+        let pad = DVec3::new(0.0, 0.0, 0.2);
+        let stands = DVec3::new(0.6, -0.4, 0.2);
+        let mut tasks = vec![
+            Task::Swap { s: 0.5 },
+            Task::Fly {
+                from: pad,
+                points: vec![DVec3::new(0.0, 0.0, 5.0)],
+            },
+        ];
+        let sp = step(&mut tasks, 0, stands);
+        assert_eq!(
+            tasks[1],
+            Task::Fly {
+                from: stands,
+                points: vec![DVec3::new(0.0, 0.0, 5.0)]
+            }
+        );
+        // It climbs from where it stands, not from the pad's centre it was set onto.
+        assert!(sp.position.truncate().distance(stands.truncate()) < 0.05);
     }
 }

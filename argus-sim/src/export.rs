@@ -286,7 +286,7 @@ impl Writer<'_> {
         let mut at = self.home;
         for (i, task) in tasks.iter().enumerate() {
             match task {
-                Task::Fly(points) => {
+                Task::Fly { points, .. } => {
                     at = *points.last().expect("a path ends at its goal");
                     let mut points = points.as_slice();
                     if !took_off {
@@ -410,7 +410,7 @@ fn fence(scenario: &Scenario, plan: &Plan, tasks: &[Vec<Task>], frame: &EnuFrame
         add(glam::DVec2::from(c.position.xy));
     }
     for task in tasks.iter().flatten() {
-        if let Task::Fly(points) = task {
+        if let Task::Fly { points, .. } = task {
             points.iter().for_each(|p| add(p.truncate()));
         }
     }

@@ -266,7 +266,7 @@ impl Fleet<'_> {
                 self.tasks[k] = tasks_to(now, from, w, (k, n), &detours)?;
                 // What it flies: the transit's points, or straight across to the watch.
                 travelled += match &self.tasks[k][0] {
-                    Task::Fly(points) => polyline_length(from, points),
+                    Task::Fly { points, .. } => polyline_length(from, points),
                     _ => from.distance(offer.position),
                 };
                 self.phase[k] = match self.phase[k] {

@@ -17,8 +17,15 @@ pub const PAD_SPACING_M: f64 = 1.5;
 /// One thing a drone does.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Task {
-    /// Fly through these points at cruise speed, then stop at the last one.
-    Fly(Vec<DVec3>),
+    /// Fly from `from` through `points` at cruise speed, then stop at the last one. Every leg,
+    /// the first from `from`, is what was checked clear: a drone set aside from one (to keep
+    /// it apart from another) is put back onto it.
+    Fly {
+        /// Where the transit starts: the drone's setpoint when it begins.
+        from: DVec3,
+        /// The points flown through, ending at the goal.
+        points: Vec<DVec3>,
+    },
     /// Turn to `yaw` (radians) where it is, tilt the gimbal to `tilt`, hold `dwell_s`, then
     /// capture for plan camera `camera`.
     Capture {
@@ -237,13 +244,10 @@ impl Leg<'_> {
         for &c in cameras {
             let cam = &self.plan.cameras[c];
             let p = self.position(c);
-            tasks.push(Task::Fly(path_within(
-                self.scenario,
-                at,
-                p,
-                self.drone,
-                self.clearance_m,
-            )?));
+            tasks.push(Task::Fly {
+                from: at,
+                points: path_within(self.scenario, at, p, self.drone, self.clearance_m)?,
+            });
             tasks.push(Task::Capture {
                 camera: c,
                 yaw: cam.heading_deg.to_radians(),
@@ -279,7 +283,10 @@ pub fn homeward(
 ) -> Result<Vec<Task>, MissionError> {
     let above = home + DVec3::Z * altitude.max(1.0);
     Ok(vec![
-        Task::Fly(path_within(scenario, from, above, layer, clearance_m)?),
+        Task::Fly {
+            from,
+            points: path_within(scenario, from, above, layer, clearance_m)?,
+        },
         Task::Land,
     ])
 }

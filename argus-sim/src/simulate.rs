@@ -465,7 +465,7 @@ impl<'a> Run<'a> {
                 energy_j: self.energy[k],
             };
             advance(
-                &self.tasks[k],
+                &mut self.tasks[k],
                 &mut self.phase[k],
                 &mut self.setpoints[k],
                 &mut self.tilt[k],

@@ -218,6 +218,17 @@ fn walking_plaza_in(
     drones: usize,
     until_s: f64,
 ) -> Vec<(usize, String)> {
+    walking_plaza_replanned(seed, environment, drones, 2.0, until_s)
+}
+
+/// [`walking_plaza_in`], replanning every `replan_s`.
+fn walking_plaza_replanned(
+    seed: u64,
+    environment: argus_sim::Environment,
+    drones: usize,
+    replan_s: f64,
+    until_s: f64,
+) -> Vec<(usize, String)> {
     let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
         seed,
         walk_mps: Some(0.8),
@@ -229,7 +240,7 @@ fn walking_plaza_in(
         duration_s: 2.0 * until_s,
         ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
     };
-    watch(&s, drones, 2.0, until_s, &o).collisions
+    watch(&s, drones, replan_s, until_s, &o).collisions
 }
 
 /// An environment with this GNSS σ (none at 0) and wind (mean east, north, gusts; m/s).
@@ -271,5 +282,15 @@ fn on_a_gnss_estimate_the_watch_keeps_its_vertical_error_clear_of_kiosks() {
     // at 115.5 s while moves kept 1 m above it. Every decision now takes the scene with
     // obstacles and people raised by the vertical error bound (2 m).
     let collisions = walking_plaza_in(4, windy(1.0, [5.0, 0.0, 1.5]), 10, 120.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
+}
+
+#[test]
+fn a_drone_set_aside_on_the_first_leg_of_its_way_keeps_off_the_buildings() {
+    // The walking plaza of seed 2, twenty drones replanning every second: at 85.3 s d7 flew
+    // into building4 when a drone set aside by the separation layer was put back onto its way
+    // only from the way's second leg on (a move's first leg starts where the drone is, and
+    // was not on the way's points). Every leg now is (`drone::tests` has the rule).
+    let collisions = walking_plaza_replanned(2, argus_sim::Environment::CALM, 20, 1.0, 90.0);
     assert!(collisions.is_empty(), "{collisions:?}");
 }
