@@ -371,7 +371,7 @@ impl<'a> Run<'a> {
     /// Every tracking drone's watch moved to the best pose near it ([`refine_all`]) for where
     /// the targets will be in [`REFINE_S`], in drone order, the targets of the watches drones
     /// fly to left to them; then where each drone in transit looks ([`look`]), at what no
-    /// watch has.
+    /// drone holding its watch keeps in view.
     fn refine(&mut self, t: f64) {
         let seen = self.observer.last_seen().unwrap_or(t);
         let solid = decided_on(&self.solid, &self.now);
@@ -401,7 +401,9 @@ impl<'a> Run<'a> {
         let reach = self.o.speed_mps * REFINE_S;
         let checker = Checker::new(&ahead);
         refine_all(&checker, &mut held, &claimed, reach, t + REFINE_S);
-        // The drones in transit look at what no watch has, from where they will be.
+        // The drones in transit look, from where they will be, at what no drone holding its
+        // watch keeps in view: what the others are still flying to is not in view yet.
+        let mut claimed = vec![false; ahead.targets.len()];
         for w in &held {
             for &x in &w.targets {
                 claimed[x] = true;

@@ -210,6 +210,23 @@ fn walkers_in_straight_lines_are_covered_once_the_drones_have_arrived() {
     assert!(fraction >= 0.95, "{fraction} from {settled} s on");
 }
 
+#[test]
+fn drones_flying_out_look_at_walkers_the_others_have_not_reached() {
+    // Plaza-walk, ten drones replanning every 2 s: from 6 to 14 s most of them are still on
+    // their way out. A drone in transit turns its camera to the walkers no drone holding its
+    // watch has in view: 0.21 of the walkers covered (measured). When it also left alone the
+    // walkers of the watches other drones were still flying to, it covered 0.16.
+    let s = read_scenario(&dataset("plaza-walk.json")).unwrap();
+    let o = SimOptions {
+        duration_s: 14.0,
+        ..options(&s)
+    };
+    let r = watch(&s, 10, 2.0, 14.0, &o);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    let fraction = r.coverage_fraction(6.0, 14.0).unwrap();
+    assert!(fraction >= 0.18, "{fraction}");
+}
+
 /// The walking plaza of `seed`, watched by `drones` replanning every 2 s for `until_s` in
 /// `environment`; the collisions.
 fn walking_plaza_in(
