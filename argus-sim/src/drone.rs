@@ -97,6 +97,9 @@ pub(crate) struct Moment<'a> {
     pub now: &'a Scenario,
     /// The energy the drone has spent so far, J.
     pub energy_j: f64,
+    /// Where it comes down when it lands: its pad, or beside it where another drone stands
+    /// too near the pad ([`crate::mission::Pads::touchdown`]).
+    pub touchdown: DVec3,
 }
 
 /// Whether a drone in `phase` with these `tasks` has its motors running: working on a task
@@ -159,6 +162,7 @@ pub(crate) fn advance(
         plan,
         now,
         energy_j,
+        touchdown,
     } = *m;
     let event = |report: &mut SimReport, kind: EventKind, text: String| {
         report.events.push(Event {
@@ -349,7 +353,7 @@ pub(crate) fn advance(
                         *phase = next;
                     }
                     Task::Land => {
-                        let ground = o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
+                        let ground = touchdown + DVec3::Z * o.vehicle.radius_m;
                         if leg == 0 {
                             sp.position = state.position.truncate().extend(sp.position.z);
                             *phase = Phase::Task { i, since, leg: 1 };
@@ -443,6 +447,7 @@ mod tests {
             plan: &plan,
             now: &scene,
             energy_j: 0.0,
+            touchdown: DVec3::ZERO,
         };
         let mut sp = Setpoint {
             position: at,

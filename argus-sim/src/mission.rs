@@ -8,7 +8,7 @@ use crate::watch::Watch;
 use argus_core::file::{by_drone, Plan, Route};
 use argus_core::geometry::point_segment_distance;
 use argus_core::Scenario;
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 /// Least spacing of the take-off pads, m: with a perfect estimate drone k starts
 /// `k · PAD_SPACING_M` east of the depot ([`Pads`]).
@@ -95,28 +95,7 @@ impl Pads {
     ) -> Result<(), MissionError> {
         for k in 0..drones {
             let p = self.of(k).truncate();
-            let obstacles = scenario.obstacles.iter().flat_map(|o| {
-                let within = o.closed && inside(&o.points, p);
-                o.edges().map(move |e| {
-                    let d = if within {
-                        0.0
-                    } else {
-                        point_segment_distance(p, &e)
-                    };
-                    (d, format!("obstacle {}", o.id))
-                })
-            });
-            let targets = scenario.targets.iter().map(|t| {
-                (
-                    point_segment_distance(p, &t.segment()),
-                    format!("target {}", t.id),
-                )
-            });
-            if let Some((distance, what)) = obstacles
-                .chain(targets)
-                .filter(|(d, _)| *d < clearance)
-                .min_by(|a, b| a.0.total_cmp(&b.0))
-            {
+            if let Some((distance, what)) = nearest(scenario, p).filter(|(d, _)| *d < clearance) {
                 return Err(MissionError::Pad {
                     drone: k + 1,
                     pad: p.to_array(),
@@ -129,6 +108,87 @@ impl Pads {
         }
         Ok(())
     }
+
+    /// Where drone `k` comes down while drones stand on the ground at `standing` (their
+    /// estimates; its own left out): its pad, unless one of them stands nearer than
+    /// `keep_out_m` to it (a landing drone drifts in gusts, and one may have come down next
+    /// to its pad); then the nearest point of rings about the pad, every half a pad spacing
+    /// out to four spacings, sixteen to a ring, that keeps `keep_out_m` from each of them and
+    /// `clearance` from every obstacle and target. A flying drone keeps off a standing one,
+    /// so a drone whose pad is taken could otherwise never land. The pad when none is free.
+    ///
+    /// ```
+    /// use argus_core::{Camera, Scenario};
+    /// use argus_sim::mission::Pads;
+    /// use glam::DVec3;
+    /// let pads = Pads::new(DVec3::ZERO);
+    /// let open = Scenario {
+    ///     name: "open".into(),
+    ///     camera: Camera::new_deg(90.0, 10.0),
+    ///     targets: vec![],
+    ///     obstacles: vec![],
+    ///     fleet: None,
+    ///     altitudes: Default::default(),
+    ///     tracks: vec![],
+    ///     origin: None,
+    /// };
+    /// // Drone 2's pad is free while drone 1 stands on its own.
+    /// assert_eq!(pads.touchdown(1, &[pads.of(0)], 1.1, &open, 1.0), pads.of(1));
+    /// // Drone 1 came down 0.8 m east, 0.7 m from drone 2's pad: drone 2 lands 0.75 m on.
+    /// let beside = pads.touchdown(1, &[DVec3::new(0.8, 0.0, 0.0)], 1.1, &open, 1.0);
+    /// assert!(beside.distance(pads.of(1)) == 0.75 && beside.distance(DVec3::new(0.8, 0.0, 0.0)) >= 1.1);
+    /// ```
+    pub fn touchdown(
+        &self,
+        k: usize,
+        standing: &[DVec3],
+        keep_out_m: f64,
+        scenario: &Scenario,
+        clearance: f64,
+    ) -> DVec3 {
+        let pad = self.of(k);
+        let free = |p: DVec3| {
+            standing
+                .iter()
+                .all(|s| s.truncate().distance(p.truncate()) >= keep_out_m)
+        };
+        if free(pad) {
+            return pad;
+        }
+        (1..=8)
+            .flat_map(|ring| {
+                (0..16).map(move |i| {
+                    let at = DVec2::from_angle(i as f64 * std::f64::consts::TAU / 16.0);
+                    pad + (at * self.spacing_m * 0.5 * ring as f64).extend(0.0)
+                })
+            })
+            .find(|&p| {
+                free(p) && nearest(scenario, p.truncate()).is_none_or(|(d, _)| d >= clearance)
+            })
+            .unwrap_or(pad)
+    }
+}
+
+/// How far `p` is from the nearest obstacle (0 inside a closed one) or target, and which.
+fn nearest(scenario: &Scenario, p: DVec2) -> Option<(f64, String)> {
+    let obstacles = scenario.obstacles.iter().flat_map(|o| {
+        let within = o.closed && inside(&o.points, p);
+        o.edges().map(move |e| {
+            let d = if within {
+                0.0
+            } else {
+                point_segment_distance(p, &e)
+            };
+            (d, format!("obstacle {}", o.id))
+        })
+    });
+    let targets = scenario.targets.iter().map(|t| {
+        (
+            point_segment_distance(p, &t.segment()),
+            format!("target {}", t.id),
+        )
+    });
+    obstacles.chain(targets).min_by(|a, b| a.0.total_cmp(&b.0))
 }
 
 /// The tasks of every drone of `plan.routes`, in order ([`by_drone`]): each sortie flown
@@ -300,4 +360,38 @@ pub fn cameras_in(tasks: &[Task]) -> Vec<usize> {
             _ => None,
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argus_core::{Camera, Obstacle};
+
+    #[test]
+    fn a_drone_whose_pad_is_taken_comes_down_clear_of_walls_too() {
+        // A wall 1 m north of the pads, a drone standing 0.7 m west of drone 2's pad.
+        let walled = Scenario {
+            name: "walled".into(),
+            camera: Camera::new_deg(90.0, 10.0),
+            targets: vec![],
+            obstacles: vec![Obstacle {
+                id: "wall".into(),
+                points: vec![DVec2::new(-5.0, 1.0), DVec2::new(5.0, 1.0)],
+                closed: false,
+                height: None,
+            }],
+            fleet: None,
+            altitudes: Default::default(),
+            tracks: vec![],
+            origin: None,
+        };
+        let pads = Pads::new(DVec3::ZERO);
+        let standing = DVec3::new(0.8, 0.0, 0.0);
+        let at = pads.touchdown(1, &[standing], 1.1, &walled, 1.2);
+        assert_ne!(at, pads.of(1));
+        assert!(at.distance(standing) >= 1.1, "{at}");
+        let wall = &walled.obstacles[0].edges().next().unwrap();
+        assert!(point_segment_distance(at.truncate(), wall) >= 1.2, "{at}");
+        assert!(at.distance(pads.of(1)) <= pads.spacing_m, "{at}");
+    }
 }

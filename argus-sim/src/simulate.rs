@@ -15,7 +15,7 @@ use crate::options::SimOptions;
 use crate::predict::Observer;
 use crate::refine::{look, refine_all, REFINE_MARGIN, REFINE_S};
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
-use crate::setpoint::separate;
+use crate::setpoint::{separate, KEEP_OUT_M};
 use crate::surveil::{Surveillance, LEAD_S};
 use crate::watch::Watch;
 use crate::world::World;
@@ -27,6 +27,10 @@ use std::collections::BTreeSet;
 
 /// A drone is clear of the ground, for its disturbance observer, this far above it, m.
 const AIRBORNE_M: f64 = 0.5;
+
+/// A landing drone whose pad another drone stands too near comes down this much farther
+/// from the standing drones than the separation layer's keep-out, m ([`Run::touchdown`]).
+const TOUCHDOWN_MARGIN_M: f64 = 0.2;
 
 /// Fly `plan`'s routes in `scenario`.
 ///
@@ -224,6 +228,8 @@ struct Run<'a> {
     next_refine: f64,
     /// Watching: where each drone in transit looks ([`look`]): pan and tilt, radians.
     looks: Vec<Option<(f64, f64)>>,
+    /// Where each landing drone comes down ([`Run::touchdown`]).
+    touchdown: Vec<Option<DVec3>>,
     report: SimReport,
 }
 
@@ -260,6 +266,7 @@ impl<'a> Run<'a> {
             observer: Observer::default(),
             next_refine: 0.0,
             looks: vec![None; n],
+            touchdown: vec![None; n],
             report: SimReport {
                 samples: vec![Vec::new(); n],
                 energy_j: vec![0.0; n],
@@ -426,15 +433,57 @@ impl<'a> Run<'a> {
         }
     }
 
+    /// Where drone `k` comes down if it lands now, the drones in `standing` on the ground:
+    /// its pad, or, once one of them stands within the separation layer's keep-out of it,
+    /// the nearest place [`TOUCHDOWN_MARGIN_M`] farther from them
+    /// ([`crate::mission::Pads::touchdown`]). Kept while it lands until one stands within
+    /// the keep-out of it, as the estimates wander.
+    fn touchdown(&mut self, k: usize, standing: &[Option<DVec3>]) -> DVec3 {
+        let pads = self.o.pads();
+        if !landing(&self.phase[k], &self.tasks[k]) {
+            self.touchdown[k] = None;
+            return pads.of(k);
+        }
+        let others: Vec<DVec3> = (0..standing.len())
+            .filter(|&j| j != k)
+            .filter_map(|j| standing[j])
+            .collect();
+        let keep_out = KEEP_OUT_M + self.o.environment.relative_error_m();
+        let taken = |p: DVec3| {
+            others
+                .iter()
+                .any(|s| s.truncate().distance(p.truncate()) < keep_out)
+        };
+        match self.touchdown[k] {
+            Some(p) if !taken(p) => p,
+            _ => {
+                let scene = decided_on(&self.solid, &self.now);
+                let clearance = self.o.environment.clearance_m();
+                let p = pads.touchdown(k, &others, keep_out + TOUCHDOWN_MARGIN_M, scene, clearance);
+                self.touchdown[k] = Some(p);
+                p
+            }
+        }
+    }
+
     /// Every drone's estimate and true state now, its mission moved on by one step.
     fn advance_all(&mut self, t: f64, plan: &Plan) -> (Vec<Option<State>>, Vec<Option<Truth>>) {
         let n = self.drones();
         let mut states: Vec<Option<State>> = vec![None; n];
         let mut truth: Vec<Option<Truth>> = vec![None; n];
+        // Where the drones standing on the ground are, by their estimates.
+        let standing: Vec<Option<DVec3>> = (0..n)
+            .map(|j| {
+                (self.phase[j] != Phase::Failed && !motors_on(&self.phase[j], &self.tasks[j])).then(
+                    || self.world.drone(j).translation() + self.disturbances.position_error(j),
+                )
+            })
+            .collect();
         for k in 0..n {
             if self.phase[k] == Phase::Failed {
                 continue;
             }
+            let touchdown = self.touchdown(k, &standing);
             let body = self.world.drone(k);
             // What the drone knows: its pose as the navigation filter estimates it.
             let heading_error = self.disturbances.heading_error(k);
@@ -465,6 +514,7 @@ impl<'a> Run<'a> {
                 plan,
                 now: decided_on(&self.solid, &self.now),
                 energy_j: self.energy[k],
+                touchdown,
             };
             advance(
                 &mut self.tasks[k],
@@ -563,6 +613,7 @@ impl<'a> Run<'a> {
                 self.disturbance[k]
                     .pushed(state.velocity, state.attitude * DVec3::new(0.0, 0.0, f));
             }
+            self.world.stand(k, !flying[k]);
             let r = *self.world.drone(k).rotation();
             // Drag acts on the airspeed; a drone on the ground is held there, out of the wind.
             let air = if flying[k] {

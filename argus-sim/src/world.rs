@@ -116,6 +116,23 @@ impl World {
         &self.physics.bodies[self.drones[k].0]
     }
 
+    /// Stand drone `k` on its legs (`standing`) or let it fly: a drone with its motors off
+    /// rests on the ground level, at its heading, and does not roll as the ball of its
+    /// collider would (one rolled 0.8 m off its pad onto the next, whose drone then could not
+    /// land).
+    pub(crate) fn stand(&mut self, k: usize, standing: bool) {
+        let b = &mut self.physics.bodies[self.drones[k].0];
+        if b.is_rotation_locked().iter().all(|&x| x) == standing {
+            return;
+        }
+        if standing {
+            let x = *b.rotation() * DVec3::X;
+            b.set_rotation(DQuat::from_rotation_z(x.y.atan2(x.x)), true);
+            b.set_angvel(DVec3::ZERO, true);
+        }
+        b.lock_rotations(standing, true);
+    }
+
     /// Apply `force` and `torque` (world frame) to drone `k` until the next step.
     pub(crate) fn push(&mut self, k: usize, force: DVec3, torque: DVec3) {
         let b = &mut self.physics.bodies[self.drones[k].0];
@@ -188,4 +205,46 @@ fn wall(
     .translation(centre)
     .rotation(Vector::Z * yaw);
     physics.insert_collider(collider, body)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argus_core::Camera;
+
+    #[test]
+    fn a_drone_standing_on_the_ground_does_not_roll() {
+        // Down tilted and still sliding, as a drone lands in a gust: standing, it comes to
+        // rest within a centimetre, level; the ball of its collider, free, rolls on.
+        let open = Scenario {
+            name: "open".into(),
+            camera: Camera::new_deg(90.0, 10.0),
+            targets: vec![],
+            obstacles: vec![],
+            fleet: None,
+            altitudes: Default::default(),
+            tracks: vec![],
+            origin: None,
+        };
+        let o = SimOptions::default();
+        let slid = |standing: bool| {
+            let mut w = World::new(&open, &o, 1);
+            let b = &mut w.physics.bodies[w.drones[0].0];
+            b.set_rotation(DQuat::from_rotation_y(-0.15), true);
+            b.set_linvel(DVec3::new(-0.2, 0.0, 0.0), true);
+            let start = b.translation();
+            for _ in 0..480 {
+                w.stand(0, standing);
+                w.push(0, DVec3::ZERO, DVec3::ZERO);
+                w.step();
+            }
+            let b = w.drone(0);
+            let tilt = (*b.rotation() * DVec3::Z).angle_between(DVec3::Z);
+            (b.translation().distance(start), tilt)
+        };
+        let (standing, tilt) = slid(true);
+        assert!(standing < 0.01 && tilt < 1e-9, "{standing} m, {tilt} rad");
+        let (rolling, _) = slid(false);
+        assert!(rolling > 0.2, "{rolling} m");
+    }
 }

@@ -311,3 +311,25 @@ fn a_drone_set_aside_on_the_first_leg_of_its_way_keeps_off_the_buildings() {
     let collisions = walking_plaza_replanned(2, argus_sim::Environment::CALM, 20, 1.0, 90.0);
     assert!(collisions.is_empty(), "{collisions:?}");
 }
+
+#[test]
+fn in_a_strong_wind_every_drone_comes_down() {
+    // plaza-walk, ten drones replanning every 2 s in a 6 m/s wind with 2 m/s gusts: d6 came
+    // down 0.3 m off its pad and rolled 0.5 m on towards d5's, and d5, which keeps off a
+    // drone on the ground, hovered over its pad until the run's time ran out. Drones with
+    // their motors off stand still now, and one whose pad is taken comes down beside it.
+    let s = read_scenario(&dataset("plaza-walk.json")).unwrap();
+    let o = SimOptions {
+        duration_s: 300.0,
+        ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), windy(0.0, [6.0, 2.0, 2.0]))
+    };
+    let r = watch(&s, 10, 2.0, 120.0, &o);
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    let up: Vec<usize> = r
+        .sorties
+        .iter()
+        .filter(|x| x.landed.is_none())
+        .map(|x| x.drone + 1)
+        .collect();
+    assert!(r.completed && up.is_empty(), "still flying: {up:?}");
+}
