@@ -55,14 +55,8 @@
 //! use argus_core::{Camera, Scenario, Target};
 //! use glam::{DVec2, DVec3};
 //! let s = Scenario {
-//!     name: "one".into(),
-//!     camera: Camera::new_deg(90.0, 25.0),
 //!     targets: vec![Target::facing_left("p1", DVec2::ZERO, DVec2::X * 0.5).standing(0.0, 1.8)],
-//!     obstacles: vec![],
-//!     fleet: None,
-//!     altitudes: Default::default(),
-//!     tracks: Vec::new(),
-//!     origin: None,
+//!     ..Scenario::new("one", Camera::new_deg(90.0, 25.0))
 //! };
 //! let coverage = Coverage3::new(&s);
 //! // 8 m in front, 4 m up, looking back and down at the person's centre.

@@ -25,14 +25,8 @@ pub fn pose_of(camera: &PlannedCamera) -> Pose3 {
 /// use argus_core::{Camera, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(90.0, 25.0),
 ///     targets: vec![Target::facing_left("p1", DVec2::ZERO, DVec2::X * 0.5).standing(0.0, 1.8)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(90.0, 25.0))
 /// };
 /// let mut p = plan(&s, &Options::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

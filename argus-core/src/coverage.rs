@@ -48,14 +48,8 @@
 //! use argus_core::{Camera, CameraPose, Coverage, Scenario, Target};
 //! use glam::DVec2;
 //! let scenario = Scenario {
-//!     name: "one".into(),
-//!     camera: Camera::new_deg(75.0, 2.0),
 //!     targets: vec![Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(0.4, 0.0))],
-//!     obstacles: vec![],
-//!     fleet: None,
-//!     altitudes: Default::default(),
-//!     tracks: Vec::new(),
-//!     origin: None,
+//!     ..Scenario::new("one", Camera::new_deg(75.0, 2.0))
 //! };
 //! let coverage = Coverage::new(&scenario);
 //! // 1.5 m in front, looking back at it (heading −90°).
@@ -293,14 +287,8 @@ impl<'s> Coverage<'s> {
     /// use argus_core::{Camera, Coverage, Scenario, Target};
     /// use glam::DVec2;
     /// let s = Scenario {
-    ///     name: "one".into(),
-    ///     camera: Camera::new_deg(90.0, 5.0),
     ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-    ///     obstacles: vec![],
-    ///     fleet: None,
-    ///     altitudes: Default::default(),
-    ///     tracks: Vec::new(),
-    ///     origin: None,
+    ///     ..Scenario::new("one", Camera::new_deg(90.0, 5.0))
     /// };
     /// let coverage = Coverage::new(&s);
     /// let mut view = coverage.view(DVec2::new(0.5, 2.0));

@@ -89,17 +89,11 @@ impl Cpf {
     /// use argus_core::{cpf::Cpf, Camera, Coverage, Scenario, Target};
     /// use glam::DVec2;
     /// let s = Scenario {
-    ///     name: "pair".into(),
-    ///     camera: Camera::new_deg(90.0, 5.0),
     ///     targets: vec![
     ///         Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0)),
     ///         Target::facing_left("blocker", DVec2::new(0.2, 2.0), DVec2::new(0.8, 2.0)),
     ///     ],
-    ///     obstacles: vec![],
-    ///     fleet: None,
-    ///     altitudes: Default::default(),
-    ///     tracks: Vec::new(),
-    ///     origin: None,
+    ///     ..Scenario::new("pair", Camera::new_deg(90.0, 5.0))
     /// };
     /// let coverage = Coverage::new(&s);
     /// let cpf = Cpf::new(&coverage, 0);

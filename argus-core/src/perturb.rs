@@ -106,14 +106,8 @@ pub fn perturbed_with(
 /// use argus_core::{plan, Camera, PlanOptions, Scenario, Target};
 /// use glam::DVec2;
 /// let mut s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(90.0, 10.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(90.0, 10.0))
 /// };
 /// let error = PoseTolerance::planar(0.5, 2f64.to_radians());
 /// s.camera.tolerance = error;

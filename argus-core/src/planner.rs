@@ -185,17 +185,11 @@ pub fn check_time_limit(time_limit: Option<f64>) -> Result<(), PlanError> {
 /// use argus_core::{plan, Camera, PlanOptions, Scenario, Target};
 /// use glam::DVec2;
 /// let scenario = Scenario {
-///     name: "two".into(),
-///     camera: Camera::new_deg(75.0, 2.0),
 ///     targets: vec![
 ///         Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(0.4, 0.0)),
 ///         Target::facing_left("t2", DVec2::new(0.6, 0.0), DVec2::new(1.0, 0.0)),
 ///     ],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("two", Camera::new_deg(75.0, 2.0))
 /// };
 /// let p = plan(&scenario, &PlanOptions::default()).unwrap();
 /// assert_eq!(p.cameras.len(), 1);
@@ -249,14 +243,8 @@ pub fn plan_traced(scenario: &Scenario, options: &PlanOptions) -> Result<(Plan, 
 /// use argus_core::{plan_traced, plan_with, Camera, PlanOptions, Scenario, Target};
 /// use glam::DVec2;
 /// let scenario = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(75.0, 2.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::new(0.4, 0.0))],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(75.0, 2.0))
 /// };
 /// let options = PlanOptions::default();
 /// let (plan, trace) = plan_with(&scenario, &options, false).unwrap();

@@ -30,17 +30,11 @@ pub const METHOD: &str = "point";
 /// use argus_core::{point, verify, Camera, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "back to back".into(),
-///     camera: Camera::new_deg(90.0, 10.0),
 ///     targets: vec![
 ///         Target::facing_left("north", DVec2::new(0.0, 0.1), DVec2::new(1.0, 0.1)),
 ///         Target::facing_left("south", DVec2::new(1.0, -0.1), DVec2::new(0.0, -0.1)),
 ///     ],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("back to back", Camera::new_deg(90.0, 10.0))
 /// };
 /// let p = point::plan(&s, 0.1);
 /// assert_eq!(p.cameras.len(), 1); // two blips, one camera...

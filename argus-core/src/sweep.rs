@@ -71,17 +71,11 @@ impl std::str::FromStr for HeadingRule {
 /// use argus_core::{sweep::sweep, Camera, Coverage, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "pair".into(),
-///     camera: Camera::new_deg(90.0, 10.0),
 ///     targets: vec![
 ///         Target::facing_left("t1", DVec2::new(-1.5, 0.0), DVec2::new(-0.5, 0.0)),
 ///         Target::facing_left("t2", DVec2::new(0.5, 0.0), DVec2::new(1.5, 0.0)),
 ///     ],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("pair", Camera::new_deg(90.0, 10.0))
 /// };
 /// let configs = sweep(&Coverage::new(&s), DVec2::new(0.0, 3.0));
 /// assert_eq!(configs.len(), 1);
@@ -116,14 +110,8 @@ pub struct SweepScratch {
 /// use argus_core::{Camera, Coverage, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(90.0, 5.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(90.0, 5.0))
 /// };
 /// let coverage = Coverage::new(&s);
 /// let mut scratch = SweepScratch::default();
@@ -371,8 +359,6 @@ mod tests {
 
     fn row(n: usize, aov_deg: f64) -> Scenario {
         Scenario {
-            name: "row".into(),
-            camera: Camera::new_deg(aov_deg, 50.0),
             targets: (0..n)
                 .map(|i| {
                     let x = i as f64 * 2.0;
@@ -383,11 +369,7 @@ mod tests {
                     )
                 })
                 .collect(),
-            obstacles: vec![],
-            fleet: None,
-            altitudes: Default::default(),
-            tracks: Vec::new(),
-            origin: None,
+            ..Scenario::new("row", Camera::new_deg(aov_deg, 50.0))
         }
     }
 

@@ -161,14 +161,8 @@ pub fn pose_of(camera: &crate::file::PlannedCamera) -> CameraPose {
 /// use argus_core::{plan, verify, Camera, PlanOptions, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(75.0, 2.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::new(0.4, 0.0))],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(75.0, 2.0))
 /// };
 /// let mut p = plan(&s, &PlanOptions::default()).unwrap();
 /// assert!(verify(&s, &p).passed());

@@ -403,16 +403,7 @@ mod tests {
 
     /// One step of a drone on `tasks` with its setpoint at `at`, estimate and truth there too.
     fn step(tasks: &mut [Task], leg: usize, at: DVec3) -> Setpoint {
-        let scene = Scenario {
-            name: "open".into(),
-            camera: Camera::new_deg(90.0, 10.0),
-            targets: vec![],
-            obstacles: vec![],
-            fleet: None,
-            altitudes: Default::default(),
-            tracks: Vec::new(),
-            origin: None,
-        };
+        let scene = Scenario::new("open", Camera::new_deg(90.0, 10.0));
         let plan = Plan {
             format: argus_core::file::PLAN_FORMAT.into(),
             scenario: scene.name.clone(),

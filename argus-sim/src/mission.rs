@@ -122,16 +122,7 @@ impl Pads {
     /// use argus_sim::mission::Pads;
     /// use glam::DVec3;
     /// let pads = Pads::new(DVec3::ZERO);
-    /// let open = Scenario {
-    ///     name: "open".into(),
-    ///     camera: Camera::new_deg(90.0, 10.0),
-    ///     targets: vec![],
-    ///     obstacles: vec![],
-    ///     fleet: None,
-    ///     altitudes: Default::default(),
-    ///     tracks: vec![],
-    ///     origin: None,
-    /// };
+    /// let open = Scenario::new("open", Camera::new_deg(90.0, 10.0));
     /// // Drone 2's pad is free while drone 1 stands on its own.
     /// assert_eq!(pads.touchdown(1, &[pads.of(0)], 1.1, &open, 1.0), pads.of(1));
     /// // Drone 1 came down 0.8 m east, 0.7 m from drone 2's pad: drone 2 lands 0.75 m on.
@@ -371,19 +362,13 @@ mod tests {
     fn a_drone_whose_pad_is_taken_comes_down_clear_of_walls_too() {
         // A wall 1 m north of the pads, a drone standing 0.7 m west of drone 2's pad.
         let walled = Scenario {
-            name: "walled".into(),
-            camera: Camera::new_deg(90.0, 10.0),
-            targets: vec![],
             obstacles: vec![Obstacle {
                 id: "wall".into(),
                 points: vec![DVec2::new(-5.0, 1.0), DVec2::new(5.0, 1.0)],
                 closed: false,
                 height: None,
             }],
-            fleet: None,
-            altitudes: Default::default(),
-            tracks: vec![],
-            origin: None,
+            ..Scenario::new("walled", Camera::new_deg(90.0, 10.0))
         };
         let pads = Pads::new(DVec3::ZERO);
         let standing = DVec3::new(0.8, 0.0, 0.0);

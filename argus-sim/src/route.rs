@@ -8,17 +8,11 @@
 //! use glam::DVec2;
 //!
 //! let scenario = Scenario {
-//!     name: "two".into(),
-//!     camera: Camera::new_deg(60.0, 10.0),
 //!     targets: vec![
 //!         Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0)),
 //!         Target::facing_left("t2", DVec2::new(40.0, 0.0), DVec2::new(41.0, 0.0)),
 //!     ],
-//!     obstacles: vec![],
-//!     fleet: None,
-//!     altitudes: Default::default(),
-//!     tracks: Vec::new(),
-//!     origin: None,
+//!     ..Scenario::new("two", Camera::new_deg(60.0, 10.0))
 //! };
 //! let mut plan = plan(&scenario, &PlanOptions::default()).unwrap();
 //! let routing = argus_sim::route(&scenario, &plan, &Fleet::with_drones(2), 1).unwrap();

@@ -216,16 +216,7 @@ mod tests {
     fn a_drone_standing_on_the_ground_does_not_roll() {
         // Down tilted and still sliding, as a drone lands in a gust: standing, it comes to
         // rest within a centimetre, level; the ball of its collider, free, rolls on.
-        let open = Scenario {
-            name: "open".into(),
-            camera: Camera::new_deg(90.0, 10.0),
-            targets: vec![],
-            obstacles: vec![],
-            fleet: None,
-            altitudes: Default::default(),
-            tracks: vec![],
-            origin: None,
-        };
+        let open = Scenario::new("open", Camera::new_deg(90.0, 10.0));
         let o = SimOptions::default();
         let slid = |standing: bool| {
             let mut w = World::new(&open, &o, 1);

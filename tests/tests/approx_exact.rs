@@ -123,8 +123,6 @@ fn a_walled_in_target_is_explained_by_every_method() {
     use argus_core::{Camera, Obstacle, Target};
     use glam::DVec2;
     let s = Scenario {
-        name: "walled".into(),
-        camera: Camera::new_deg(90.0, 10.0),
         targets: vec![
             Target::facing_left("inside", DVec2::new(0.0, 0.5), DVec2::new(1.0, 0.5)),
             Target::facing_left("outside", DVec2::new(5.0, 0.0), DVec2::new(6.0, 0.0)),
@@ -140,10 +138,7 @@ fn a_walled_in_target_is_explained_by_every_method() {
             closed: true,
             height: None,
         }],
-        fleet: None,
-        altitudes: Default::default(),
-        tracks: Vec::new(),
-        origin: None,
+        ..Scenario::new("walled", Camera::new_deg(90.0, 10.0))
     };
     for method in [Method::Bcpf, Method::Grid, Method::Approx, Method::Exact] {
         let p = planned(&s, method);

@@ -25,14 +25,8 @@ use rayon::prelude::*;
 /// use argus_core::{Camera, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(100.0, 30.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(100.0, 30.0))
 /// };
 /// let c = BcpfSampling::default().candidates(&s);
 /// assert!(c.len() > 30);

@@ -42,17 +42,11 @@ use std::f64::consts::{PI, TAU};
 /// use argus_core::{Camera, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "two".into(),
-///     camera: Camera::new_deg(60.0, 10.0),
 ///     targets: vec![
 ///         Target::facing_left("t1", DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0)),
 ///         Target::facing_left("t2", DVec2::new(3.0, 0.0), DVec2::new(4.0, 0.0)),
 ///     ],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("two", Camera::new_deg(60.0, 10.0))
 /// };
 /// let c = Comprehensive::default().candidates(&s);
 /// assert!(c.len() > 50);

@@ -12,14 +12,8 @@ use glam::DVec2;
 /// use argus_core::{Camera, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(90.0, 10.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(90.0, 10.0))
 /// };
 /// // The box [-10, 11] × [-10, 10] at 5 m: 5 × 5 points.
 /// assert_eq!(GridSampling { eps: 5.0 }.candidates(&s).len(), 25);

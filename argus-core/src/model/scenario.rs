@@ -139,6 +139,37 @@ impl Fleet {
 }
 
 impl Scenario {
+    /// An empty scene named `name`, seen by `camera`: no targets, obstacles, fleet, tracks or
+    /// origin; fill in what a problem has with struct update syntax.
+    ///
+    /// ```
+    /// use argus_core::{Camera, Obstacle, Scenario};
+    /// use glam::DVec2;
+    /// let wall = Obstacle {
+    ///     id: "wall".into(),
+    ///     points: vec![DVec2::ZERO, DVec2::X],
+    ///     closed: false,
+    ///     height: None,
+    /// };
+    /// let s = Scenario {
+    ///     obstacles: vec![wall],
+    ///     ..Scenario::new("walled", Camera::new_deg(90.0, 10.0))
+    /// };
+    /// assert!(s.targets.is_empty() && s.fleet.is_none() && s.obstacles.len() == 1);
+    /// ```
+    pub fn new(name: impl Into<String>, camera: Camera) -> Scenario {
+        Scenario {
+            name: name.into(),
+            camera,
+            targets: Vec::new(),
+            obstacles: Vec::new(),
+            fleet: None,
+            altitudes: Altitudes::default(),
+            tracks: Vec::new(),
+            origin: None,
+        }
+    }
+
     /// Bounding box `(min, max)` of all target and obstacle points; `None` when empty.
     pub fn bbox(&self) -> Option<(DVec2, DVec2)> {
         bounds(
@@ -161,16 +192,7 @@ impl Scenario {
     /// ```
     /// use argus_core::model::PoseTolerance;
     /// use argus_core::{Camera, Scenario};
-    /// let s = Scenario {
-    ///     name: "empty".into(),
-    ///     camera: Camera::new_deg(90.0, 10.0),
-    ///     targets: vec![],
-    ///     obstacles: vec![],
-    ///     fleet: None,
-    ///     altitudes: Default::default(),
-    ///     tracks: Vec::new(),
-    ///     origin: None,
-    /// };
+    /// let s = Scenario::new("empty", Camera::new_deg(90.0, 10.0));
     /// let gnss = s.with_tolerance(PoseTolerance::planar(1.5, 0.0));
     /// assert_eq!(gnss.camera.tolerance.horizontal, 1.5);
     /// ```

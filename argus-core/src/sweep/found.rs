@@ -11,14 +11,8 @@ use glam::DVec2;
 /// use argus_core::{Camera, Coverage, Scenario, Target};
 /// use glam::DVec2;
 /// let s = Scenario {
-///     name: "one".into(),
-///     camera: Camera::new_deg(90.0, 5.0),
 ///     targets: vec![Target::facing_left("t1", DVec2::ZERO, DVec2::X)],
-///     obstacles: vec![],
-///     fleet: None,
-///     altitudes: Default::default(),
-///     tracks: Vec::new(),
-///     origin: None,
+///     ..Scenario::new("one", Camera::new_deg(90.0, 5.0))
 /// };
 /// let coverage = Coverage::new(&s);
 /// let mut found = Found::default();
