@@ -28,9 +28,11 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// whose way is [`crate::path::clear`] and passes no flying drone nearer than
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
-/// other); else upwards. It is held there, while each drone of the lower index it conflicts
-/// with brakes if it closes on it faster than [`CLOSING_MPS`], unless it is stepping aside
-/// from a third itself; their tasks move the setpoints on once the conflict is over. The
+/// other); else upwards, unless one it conflicts with is above it (rising, it would fly into
+/// one coming down onto it): then it holds where it is. It is held there, while each drone of
+/// the lower index it conflicts with brakes if it closes on it faster than [`CLOSING_MPS`]
+/// (at all, when it holds), unless it is stepping aside from a third itself; their tasks
+/// move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
@@ -136,17 +138,29 @@ pub(crate) fn separate(
                 })
                 .find(|&p| free(p, j))
         });
-        setpoints[k].position = place.unwrap_or(here + DVec3::Z * separation);
+        // With no place beside it free, it rises; but not into one it gives way to that is
+        // above it (which may be coming down onto it): then it holds where it is.
+        let above = conflicts
+            .iter()
+            .any(|&j| positions[j].is_some_and(|there| there.z > here.z));
+        let holds = place.is_none() && above;
+        setpoints[k].position = match (place, motion[k]) {
+            (Some(p), _) => p,
+            (None, Some((now_at, _))) if holds => now_at,
+            _ => here + DVec3::Z * separation,
+        };
         // Hold there: no feed-forward carrying it on into the others.
         setpoints[k].velocity = DVec3::ZERO;
         aside[k] = true;
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
-        // targets at 4 m/s otherwise runs into it before it is aside). One already stepping
-        // aside from a third keeps going there: its way passes none nearer than they are.
+        // targets at 4 m/s otherwise runs into it before it is aside), or at all when it
+        // holds. One already stepping aside from a third keeps going there: its way passes
+        // none nearer than they are.
+        let closing_mps = if holds { 0.0 } else { CLOSING_MPS };
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                if vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
+                if vj.dot((pk - pj).normalize_or_zero()) > closing_mps {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -224,16 +238,7 @@ mod tests {
     use argus_core::{Camera, Scenario};
 
     fn open_ground() -> Scenario {
-        Scenario {
-            name: "open".into(),
-            camera: Camera::new_deg(90.0, 10.0),
-            targets: vec![],
-            obstacles: vec![],
-            fleet: None,
-            altitudes: Default::default(),
-            tracks: Vec::new(),
-            origin: None,
-        }
+        Scenario::new("open", Camera::new_deg(90.0, 10.0))
     }
 
     fn at(x: f64, v: f64) -> Setpoint {
@@ -391,5 +396,37 @@ mod tests {
             gap >= 1.0 - 1e-9 || to.z >= 4.0 + SEPARATION_M,
             "{to}: {gap} m from d0"
         );
+    }
+
+    #[test]
+    fn a_drone_with_nowhere_to_step_aside_does_not_rise_into_one_coming_down_onto_it() {
+        // d1 hovers at 4 m; d0 comes down at 0.4 m/s onto it from 1 m above, 0.3 m to the east;
+        // d2–d5 hover where d1 would step aside to. Rising, d1 would fly into d0 (on the
+        // seed-17 plaza, 20 drones in a 6 m/s wind, one did at 33.6 s). It holds where it
+        // is, and d0, though slower than CLOSING_MPS, stops for it.
+        let d1 = DVec3::new(0.0, 0.0, 4.0);
+        let d0 = DVec3::new(0.3, 0.0, 5.0);
+        let blockers = [(-0.9, 0.0), (0.3, -1.2), (0.3, 1.2), (1.5, 0.0)];
+        let mut setpoints = [
+            at(0.3, 0.0),
+            at(0.0, 0.0),
+            at(-0.9, 0.0),
+            at(0.3, 0.0),
+            at(0.3, 0.0),
+            at(1.5, 0.0),
+        ];
+        setpoints[0].position = DVec3::new(0.3, 0.0, 3.0);
+        setpoints[3].position = DVec3::new(0.3, -1.2, 4.0);
+        setpoints[4].position = DVec3::new(0.3, 1.2, 4.0);
+        let mut motion = [None; 6];
+        motion[0] = Some((d0, DVec3::new(0.0, 0.0, -0.4)));
+        motion[1] = Some((d1, DVec3::ZERO));
+        for (i, (x, y)) in blockers.into_iter().enumerate() {
+            motion[i + 2] = Some((DVec3::new(x, y, 4.0), DVec3::ZERO));
+        }
+        apart(&mut setpoints, &motion);
+        assert_eq!(setpoints[1].position, d1);
+        assert_eq!(setpoints[1].velocity, DVec3::ZERO);
+        assert_eq!(setpoints[0].position, d0);
     }
 }
