@@ -333,3 +333,13 @@ fn in_a_strong_wind_every_drone_comes_down() {
         .collect();
     assert!(r.completed && up.is_empty(), "still flying: {up:?}");
 }
+
+#[test]
+fn a_drone_with_nowhere_to_step_aside_keeps_off_one_coming_down_onto_it() {
+    // The walking plaza of seed 17, twenty drones replanning every 2 s on an estimate off by
+    // σ = 0.5 m in a 6 m/s wind with 2 m/s gusts: d13 came down onto d14's place as d14
+    // left it, and d14, with nowhere beside it free, rose into d13 at 33.6 s
+    // (`setpoint::tests` has the rule).
+    let collisions = walking_plaza_in(17, windy(0.5, [6.0, 2.0, 2.0]), 20, 40.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
+}
