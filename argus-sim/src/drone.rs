@@ -6,7 +6,7 @@ use crate::controller::{Setpoint, State};
 use crate::mission::Task;
 use crate::options::SimOptions;
 use crate::report::{Capture, Event, EventKind, SimReport, SortieFlown};
-use crate::setpoint::{approach, LANDING_MPS};
+use crate::setpoint::{approach, KEEP_OUT_M, LANDING_MPS};
 use crate::watch::TRACK_RADIUS_M;
 use argus_core::file::Plan;
 use argus_core::geometry::normalize_signed;
@@ -59,6 +59,14 @@ pub(crate) struct Truth {
 /// How far a drone flying in wind may lag its setpoint along a path before the setpoint waits
 /// for it, m.
 const MAX_LAG_M: f64 = 1.0;
+
+/// A landing drone whose setpoint is farther than this from over the place it comes down
+/// goes back over it before it descends, m.
+const OVER_M: f64 = 0.25;
+
+/// It goes back over its place ([`OVER_M`]) this far above the keep-out of the drones
+/// standing about it, m.
+const OVER_STANDING_M: f64 = 0.3;
 
 /// How far off its path a setpoint may be before a flight task puts it back on, m.
 const ON_PATH_M: f64 = 1e-3;
@@ -377,6 +385,26 @@ pub(crate) fn advance(
                             };
                             return;
                         }
+                        // Down onto its place. A setpoint more than OVER_M off it (set aside
+                        // from a drone standing near, which the drone drifted towards in a
+                        // gust, or the place moved beside the pad) goes back over it first,
+                        // high enough to pass over the drones standing about it: sliding down
+                        // the slope from there to the place passes over them low, and the
+                        // keep-out pushes it off again.
+                        if sp.position.truncate().distance(ground.truncate()) > OVER_M {
+                            let over = ground.z
+                                + KEEP_OUT_M
+                                + o.environment.relative_error_m()
+                                + OVER_STANDING_M;
+                            let to = if sp.position.z < over {
+                                sp.position.truncate().extend(over)
+                            } else {
+                                ground.truncate().extend(sp.position.z)
+                            };
+                            approach(sp, to, LANDING_MPS, dt);
+                            *phase = Phase::Task { i, since, leg: 1 };
+                            return;
+                        }
                         if leg == 1 {
                             if approach(sp, ground, LANDING_MPS, dt) {
                                 *phase = Phase::Task { i, since, leg: 2 };
@@ -513,5 +541,23 @@ mod tests {
         );
         // It climbs from where it stands, not from the pad's centre it was set onto.
         assert!(sp.position.truncate().distance(stands.truncate()) < 0.05);
+    }
+
+    #[test]
+    fn a_landing_drone_set_aside_goes_back_over_its_place_before_it_descends() {
+        // Its place is the origin. Set aside 1 m east and low, among the drones standing about
+        // it, it climbs first; high enough, it goes across; over its place, it descends.
+        let mut land = [Task::Land];
+        let low = step(&mut land, 1, DVec3::new(1.0, 0.0, 1.0));
+        assert_eq!(low.position.truncate(), glam::DVec2::new(1.0, 0.0));
+        assert!(low.position.z > 1.0, "{}", low.position);
+        let high = step(&mut land, 1, DVec3::new(1.0, 0.0, 2.0));
+        assert!(
+            high.position.x < 1.0 && high.position.z == 2.0,
+            "{}",
+            high.position
+        );
+        let over = step(&mut land, 1, DVec3::new(0.1, 0.0, 2.0));
+        assert!(over.position.z < 2.0, "{}", over.position);
     }
 }
