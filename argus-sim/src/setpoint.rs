@@ -28,10 +28,11 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// whose way is [`crate::path::clear`] and passes no flying drone nearer than
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
-/// other); else upwards, unless one it conflicts with is above it (rising, it would fly into
-/// one coming down onto it): then it holds where it is. It is held there, while each drone of
-/// the lower index it conflicts with brakes if it closes on it faster than [`CLOSING_MPS`]
-/// (at all, when it holds), unless it is stepping aside from a third itself; their tasks
+/// other); else upwards, unless one it conflicts with is more than [`LEVEL_M`] above it
+/// (rising, it would fly into one coming down onto it): then downwards where that is clear
+/// of the scene, else it holds where it is. It is held there, while each drone of the lower
+/// index it conflicts with brakes if it closes on it faster than [`CLOSING_MPS`] (whatever
+/// it does, when it holds), unless it is stepping aside from a third itself; their tasks
 /// move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
@@ -139,14 +140,18 @@ pub(crate) fn separate(
                 .find(|&p| free(p, j))
         });
         // With no place beside it free, it rises; but not into one it gives way to that is
-        // above it (which may be coming down onto it): then it holds where it is.
+        // above it (which may be coming down onto it): then it sinks, where that is clear of
+        // the scene, or else holds where it is.
         let above = conflicts
             .iter()
-            .any(|&j| positions[j].is_some_and(|there| there.z > here.z));
-        let holds = place.is_none() && above;
+            .any(|&j| positions[j].is_some_and(|there| there.z > here.z + LEVEL_M));
+        let sink = here - DVec3::Z * separation;
+        let sinks = crate::path::clear(now, here.truncate(), here.truncate(), sink.z);
+        let holds = place.is_none() && above && !sinks;
         setpoints[k].position = match (place, motion[k]) {
             (Some(p), _) => p,
             (None, Some((now_at, _))) if holds => now_at,
+            (None, _) if above => sink,
             _ => here + DVec3::Z * separation,
         };
         // Hold there: no feed-forward carrying it on into the others.
@@ -154,13 +159,13 @@ pub(crate) fn separate(
         aside[k] = true;
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
-        // targets at 4 m/s otherwise runs into it before it is aside), or at all when it
-        // holds. One already stepping aside from a third keeps going there: its way passes
-        // none nearer than they are.
-        let closing_mps = if holds { 0.0 } else { CLOSING_MPS };
+        // targets at 4 m/s otherwise runs into it before it is aside), and while it holds,
+        // whatever they do (braking only while they close, one crept on into it). One already
+        // stepping aside from a third keeps going there: its way passes none nearer than they
+        // are.
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                if vj.dot((pk - pj).normalize_or_zero()) > closing_mps {
+                if holds || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -198,6 +203,10 @@ pub(crate) fn separate(
         }
     }
 }
+
+/// A drone giving way with no place beside it free rises unless one it gives way to is
+/// more than this above it, m: level with it, it rises clear of it.
+pub const LEVEL_M: f64 = 0.3;
 
 /// How far a drone closing at `closing_mps` goes before it stops, m: a quarter second to
 /// react, then braking at [`BRAKE_MPS2`].
@@ -402,8 +411,8 @@ mod tests {
     fn a_drone_with_nowhere_to_step_aside_does_not_rise_into_one_coming_down_onto_it() {
         // d1 hovers at 4 m; d0 comes down at 0.4 m/s onto it from 1 m above, 0.3 m to the east;
         // d2–d5 hover where d1 would step aside to. Rising, d1 would fly into d0 (on the
-        // seed-17 plaza, 20 drones in a 6 m/s wind, one did at 33.6 s). It holds where it
-        // is, and d0, though slower than CLOSING_MPS, stops for it.
+        // seed-17 plaza, 20 drones in a 6 m/s wind, one did at 33.6 s). On open ground it
+        // sinks out of d0's way.
         let d1 = DVec3::new(0.0, 0.0, 4.0);
         let d0 = DVec3::new(0.3, 0.0, 5.0);
         let blockers = [(-0.9, 0.0), (0.3, -1.2), (0.3, 1.2), (1.5, 0.0)];
@@ -424,9 +433,28 @@ mod tests {
         for (i, (x, y)) in blockers.into_iter().enumerate() {
             motion[i + 2] = Some((DVec3::new(x, y, 4.0), DVec3::ZERO));
         }
-        apart(&mut setpoints, &motion);
+        let mut sinking = setpoints;
+        apart(&mut sinking, &motion);
+        assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
+        assert_eq!(sinking[1].velocity, DVec3::ZERO);
+        // With a kiosk below, as high as d1, it holds where it is, and d0, though slower than
+        // CLOSING_MPS, stops for it.
+        let mut kiosk = open_ground();
+        kiosk.obstacles.push(argus_core::Obstacle {
+            id: "kiosk".into(),
+            points: vec![glam::DVec2::new(-0.5, -0.5), glam::DVec2::new(0.5, 0.5)],
+            closed: false,
+            height: Some(4.0),
+        });
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 6],
+            &kiosk,
+            0.0,
+            &mut [None; 6],
+        );
         assert_eq!(setpoints[1].position, d1);
-        assert_eq!(setpoints[1].velocity, DVec3::ZERO);
         assert_eq!(setpoints[0].position, d0);
     }
 }
