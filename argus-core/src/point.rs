@@ -13,7 +13,7 @@
 //! occluded, too wide for the view): the paper's headline comparison. The plan is reported,
 //! not repaired.
 
-use crate::file::{Plan, PlannedCamera, Stats, PLAN_FORMAT};
+use crate::file::{Plan, PlannedCamera, Stats};
 use crate::geometry::{normalize_pos, normalize_signed, polar, Curve};
 use crate::model::Scenario;
 use crate::set_cover::{greedy, CandidateSet};
@@ -103,19 +103,13 @@ pub fn plan(scenario: &Scenario, eps_a: f64) -> Plan {
         })
         .collect();
     Plan {
-        format: PLAN_FORMAT.to_string(),
-        scenario: scenario.name.clone(),
-        origin: scenario.origin,
-        method: METHOD.to_string(),
         cameras,
-        uncoverable: Vec::new(),
         stats: Stats {
             candidates: candidates.len(),
             configurations: configurations.len(),
             ..Default::default()
         },
-        routes: Vec::new(),
-        tolerance: None,
+        ..Plan::new(scenario, METHOD)
     }
 }
 

@@ -432,17 +432,7 @@ mod tests {
     /// One step of a drone on `tasks` with its setpoint at `at`, estimate and truth there too.
     fn step(tasks: &mut [Task], leg: usize, at: DVec3) -> Setpoint {
         let scene = Scenario::new("open", Camera::new_deg(90.0, 10.0));
-        let plan = Plan {
-            format: argus_core::file::PLAN_FORMAT.into(),
-            scenario: scene.name.clone(),
-            origin: None,
-            method: String::new(),
-            cameras: Vec::new(),
-            uncoverable: Vec::new(),
-            stats: Default::default(),
-            routes: Vec::new(),
-            tolerance: None,
-        };
+        let plan = Plan::new(&scene, "");
         let state = State {
             position: at,
             velocity: DVec3::ZERO,

@@ -146,8 +146,9 @@ pub(crate) fn separate(
             .iter()
             .any(|&j| positions[j].is_some_and(|there| there.z > here.z + LEVEL_M));
         let sink = here - DVec3::Z * separation;
-        let sinks = crate::path::clear(now, here.truncate(), here.truncate(), sink.z);
-        let holds = place.is_none() && above && !sinks;
+        let holds = place.is_none()
+            && above
+            && !crate::path::clear(now, here.truncate(), here.truncate(), sink.z);
         setpoints[k].position = match (place, motion[k]) {
             (Some(p), _) => p,
             (None, Some((now_at, _))) if holds => now_at,

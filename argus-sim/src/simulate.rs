@@ -127,17 +127,7 @@ fn run(
     let cover_every = (o.rate_hz / o.coverage_hz).round().max(1.0) as u64;
     let progress_every = o.rate_hz.round().max(1.0) as u64;
     // Watches capture nothing: their drones get an empty plan.
-    let no_plan = Plan {
-        format: argus_core::file::PLAN_FORMAT.into(),
-        scenario: scenario.name.clone(),
-        origin: scenario.origin,
-        method: String::new(),
-        cameras: Vec::new(),
-        uncoverable: Vec::new(),
-        stats: Default::default(),
-        routes: Vec::new(),
-        tolerance: None,
-    };
+    let no_plan = Plan::new(scenario, "");
     for step in 0..=steps {
         let t = step as f64 * run.dt;
         if scenario.moving() {

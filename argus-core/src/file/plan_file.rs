@@ -37,6 +37,31 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// A plan of `scenario` by `method` with no cameras yet (no routes, stats or tolerance;
+    /// its origin copied): fill in what the planner found with struct update syntax.
+    ///
+    /// ```
+    /// use argus_core::file::{Plan, PLAN_FORMAT};
+    /// use argus_core::{Camera, Scenario};
+    /// let s = Scenario::new("open", Camera::new_deg(90.0, 10.0));
+    /// let plan = Plan::new(&s, "none");
+    /// assert_eq!((plan.format.as_str(), plan.scenario.as_str()), (PLAN_FORMAT, "open"));
+    /// assert!(plan.cameras.is_empty() && plan.routes.is_empty());
+    /// ```
+    pub fn new(scenario: &crate::Scenario, method: &str) -> Plan {
+        Plan {
+            format: PLAN_FORMAT.to_string(),
+            scenario: scenario.name.clone(),
+            method: method.to_string(),
+            cameras: Vec::new(),
+            uncoverable: Vec::new(),
+            stats: Stats::default(),
+            routes: Vec::new(),
+            tolerance: None,
+            origin: scenario.origin,
+        }
+    }
+
     /// The pose tolerance the plan claims its covers with (zero when it records none).
     pub fn pose_tolerance(&self) -> PoseTolerance {
         self.tolerance.map(PoseTolerance::from).unwrap_or_default()
