@@ -3,7 +3,7 @@
 //! configurations the drones hold or fly to, carried along with their targets. Drones and
 //! configurations are paired greedily for the coverage they deliver ([`assign_views`]): a
 //! configuration counts the targets it adds, discounted by how long the drone takes to be
-//! there on the [`HORIZON_S`] over which a configuration keeps its value, so that transit
+//! there on the horizon over which a configuration keeps its value ([`horizon_s`]), so that transit
 //! counts as lost coverage ([`approach_s`](crate::approach::approach_s): the legs as flown,
 //! round buildings or over them, and [`SWITCH_S`] for any move but a short one, so that a
 //! drone is not pulled away for a marginal gain). A target whose drone changes is handed
@@ -194,12 +194,42 @@ pub fn choose(offers: &[Offer], targets: usize, k: usize) -> Vec<usize> {
     chosen
 }
 
-/// How long a configuration keeps its value, s, as its targets walk apart: a configuration
-/// reached in `t` seconds is worth the targets it adds times `HORIZON_S · exp(−t / HORIZON_S)`.
-/// On plaza-walk and the walking plazas of seeds 2 and 3 (10 and 20 drones, replanning every
-/// 2 s, tracking by [`crate::refine`]), 4 to 7 s cover as much within a run's noise, 3 s and
-/// 10 s about a point less, 20 s eight points less.
+/// How long a configuration keeps its value, s, as its targets walk apart, where each drone
+/// has up to [`HORIZON_TARGETS_PER_DRONE`] targets to watch: a configuration reached in `t`
+/// seconds is worth the targets it adds times `h · exp(−t / h)`, `h` the horizon
+/// ([`horizon_s`]). On plaza-walk and the walking plazas of seeds 2 and 3 (10 and 20 drones,
+/// replanning every 2 s, tracking by [`crate::refine`]), 4 to 7 s cover as much within a run's
+/// noise, 3 s and 10 s about a point less, 20 s eight points less.
 pub const HORIZON_S: f64 = 5.0;
+
+/// Targets per drone up to which the horizon is [`HORIZON_S`]; beyond, it grows in proportion,
+/// up to [`HORIZON_MAX_S`].
+pub const HORIZON_TARGETS_PER_DRONE: f64 = 4.0;
+
+/// The longest horizon, s ([`horizon_s`]).
+pub const HORIZON_MAX_S: f64 = 10.0;
+
+/// The horizon of a pairing of `drones` drones with `targets` targets, s: [`HORIZON_S`] up to
+/// [`HORIZON_TARGETS_PER_DRONE`] targets a drone, in proportion beyond, at most
+/// [`HORIZON_MAX_S`]. A small fleet among many targets does best to fly to the large groups
+/// (the teleport bound's configurations) and a long horizon prices the flight less against
+/// the group's worth; a large one, whose drones watch a few targets each, re-forms groups a
+/// few metres away and loses by moves that a long horizon makes look cheap
+/// (docs/results.md, "Moving targets", has the figures).
+///
+/// ```
+/// use argus_sim::surveil::horizon_s;
+/// assert_eq!(horizon_s(40, 20), 5.0);
+/// assert_eq!(horizon_s(40, 10), 5.0);
+/// assert_eq!(horizon_s(40, 8), 6.25);
+/// assert_eq!(horizon_s(40, 5), 10.0);
+/// assert_eq!(horizon_s(40, 2), 10.0);
+/// assert_eq!(horizon_s(40, 0), 10.0);
+/// ```
+pub fn horizon_s(targets: usize, drones: usize) -> f64 {
+    let per_drone = targets as f64 / drones.max(1) as f64;
+    (HORIZON_S * per_drone / HORIZON_TARGETS_PER_DRONE).clamp(HORIZON_S, HORIZON_MAX_S)
+}
 
 /// How far ahead a replan plans, s: for where the targets will be, as their observed motion
 /// predicts ([`crate::predict`]), once a drone sent now has settled there.
@@ -212,7 +242,8 @@ pub const SWITCH_S: f64 = 3.0;
 
 /// Configurations for the drones, each drone at most one, chosen greedily to deliver the most
 /// coverage: a pair (drone `k`, offer `c`) is worth the targets `c` adds to those chosen
-/// before times `HORIZON_S · exp(−t / HORIZON_S)`, `t` the time it costs `k` to be there (0
+/// before times `h · exp(−t / h)`, `h` the horizon for so many targets and drones
+/// ([`horizon_s`]), `t` the time it costs `k` to be there (0
 /// for the offer it holds, `eta(k, c)` for any other, infinite for a pair that cannot be). An
 /// offer held by one drone is for that drone only; none is within [`SPACING_M`] of one chosen
 /// before. Returns, per drone (`drones` of them), the offer chosen for it; drones whose every
@@ -280,9 +311,10 @@ fn pair(
     let mut covered = vec![false; targets];
     let mut out: Vec<Option<usize>> = vec![None; drones.len()];
     let mut open = vec![true; offers.len()];
+    let h = horizon_s(targets, drones.len());
     let worth = |covered: &[bool], c: usize, t0: f64| {
         let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
-        adds as f64 * HORIZON_S * (-t0 / HORIZON_S).exp()
+        adds as f64 * h * (-t0 / h).exp()
     };
     // Per offer, the drones that may take it: (start time, exact, drone), earliest first.
     let mut queues: Vec<Vec<(f64, bool, usize)>> = (0..offers.len())
@@ -483,6 +515,18 @@ mod tests {
         assert!(full.iter().flatten().count() >= 4);
     }
 
+    #[test]
+    fn a_small_fleet_flies_farther_for_a_large_group() {
+        // Drone 0 holds a view of 2 targets; a view of 5 others is 9 s away. Alone among 8
+        // targets (a 10 s horizon) it goes: 5 · 10 · e^−0.9 = 20.3 > 2 · 10. With a second
+        // drone, which can take nothing (4 targets a drone, a 5 s horizon), it stays:
+        // 5 · 5 · e^−1.8 = 4.1 < 2 · 5.
+        let offers = [offer(&[0, 1], Some(0)), offer(&[2, 3, 4, 5, 6], None)];
+        let eta = |k: usize, _: usize| if k == 0 { 9.0 } else { f64::INFINITY };
+        assert_eq!(assign_views(&offers, 8, &[0], eta), vec![Some(1)]);
+        assert_eq!(assign_views(&offers, 8, &[0, 1], eta), vec![Some(0), None]);
+    }
+
     /// The greedy pairing by a scan of every pair at every step: the best worth, then the
     /// earliest drone, then the earliest offer; a crowded best offer is dropped.
     fn scan(
@@ -504,7 +548,8 @@ mod tests {
                         None => eta(k, c),
                     };
                     let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
-                    let w = adds as f64 * HORIZON_S * (-t0 / HORIZON_S).exp();
+                    let h = horizon_s(targets, drones.len());
+                    let w = adds as f64 * h * (-t0 / h).exp();
                     if w > 0.0 && best.is_none_or(|(bw, _, _)| w > bw) {
                         best = Some((w, i, c));
                     }
