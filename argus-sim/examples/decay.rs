@@ -2,7 +2,8 @@
 //! that *teleports* to the best `K` configurations (greedy, as the teleport bound chooses
 //! them) every `R` seconds and, each second between, stays put (`static`), follows its
 //! targets as a formation (`follow`, [`Watch::follow`]) or searches about itself within what a
-//! drone flies in a second (`refine`, [`refine_all`], as the watching drones do). Prints the
+//! drone flies in a second (`refine`, [`refine_all`], as the watching drones do every
+//! [`REFINE_S`](argus_sim::refine::REFINE_S), here once a second). Prints the
 //! mean share of the targets covered over the first 120 s, sampled each second, and how far
 //! the teleported configurations dissolve whatever a drone does: of each one's targets, the
 //! share some single configuration of the scene at each second still covers together (the
@@ -12,9 +13,13 @@
 
 use argus_sim::checker::Checker;
 use argus_sim::path::CLEARANCE_M;
-use argus_sim::refine::{refine_all, REFINE_MARGIN, REFINE_S};
+use argus_sim::refine::{refine_all, REFINE_MARGIN};
 use argus_sim::surveil::{choose, offers, static_planner};
 use argus_sim::watch::Watch;
+
+/// The time between the example's samples, s: the scene moves on, the fleet teleports or
+/// searches, and coverage is counted, once a step.
+const STEP_S: f64 = 1.0;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -36,7 +41,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (mut sets, mut size, mut kept, mut together) = (Vec::<Vec<usize>>::new(), 0, 0, 0);
     let steps = 120;
     for step in 0..steps {
-        let t = step as f64;
+        let t = step as f64 * STEP_S;
         s.place_targets(t, &mut now.targets);
         let checker = Checker::new(&now);
         let mut all = offers(&static_planner(&now)?, &now, s.altitudes.min, CLEARANCE_M);
@@ -59,7 +64,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 &Checker::new(&narrowed),
                 &mut held,
                 &vec![false; n],
-                speed * REFINE_S,
+                speed * STEP_S,
                 t,
             );
         } else if mode == "follow" {

@@ -14,8 +14,10 @@ use argus_core::geometry::{normalize_signed, point_segment_distance};
 use glam::{DVec2, DVec3};
 
 /// How often a tracking drone searches for a better pose, s; the rings of the search are as
-/// far as it flies at cruise speed in this time.
-pub const REFINE_S: f64 = 1.0;
+/// far as it flies at cruise speed in this time. On the walking plazas of seeds 5–8 with 20
+/// drones replanning every 2 s (120 s), searching every 0.5 s covers 65.6 % of the walkers,
+/// every 1 s 62.8 % and every 0.25 s 64.9 %.
+pub const REFINE_S: f64 = 0.5;
 
 /// How much narrower than the real camera the search's predicate is: a pose is chosen for
 /// the targets it keeps in view while the drone, flying there, lags it by a metre or a few

@@ -8,7 +8,8 @@
 //! round buildings or over them, and [`SWITCH_S`] for any move but a short one, so that a
 //! drone is not pulled away for a marginal gain). A target whose drone changes is handed
 //! over. Between replans each drone moves with the group it watches
-//! ([`Watch::follow`](crate::watch::Watch::follow)), and every second searches for the pose
+//! ([`Watch::follow`](crate::watch::Watch::follow)), and every
+//! [`REFINE_S`](crate::refine::REFINE_S) searches for the pose
 //! near it that keeps the most of its targets, and of those no other drone has, in view
 //! ([`crate::refine`]).
 
