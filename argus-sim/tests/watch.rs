@@ -1,4 +1,11 @@
 //! Watching moving targets: replans, handovers, local tracking, coverage over time, faults.
+//!
+//! The flights of the walking plazas below are the runs in which a collision or a drone that
+//! never came down was found, each on the code of its day (the comments say what happened
+//! then). Any later change to how the fleet watches flies them differently and may no longer
+//! lead into that corner, so each rule they stand for has a unit test of its own that fails
+//! without it (`setpoint::tests`, `drone::tests`, `world::tests`, `mission::tests`); these
+//! flights keep asserting that hard runs stay safe.
 
 use argus_core::file::read_scenario;
 use argus_core::model::{Key, Track};
