@@ -21,7 +21,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`CLOSING_MPS`] that could not stop [`SEPARATION_M`] short of it (a quarter second, then
 /// [`BRAKE_MPS2`], for it and for the other if that closes on it too) brakes: it holds the
 /// point where it began to (`held`, kept between calls) while it closes so fast, and does not
-/// step aside until it has slowed. Where two drones conflict — their positions extrapolated
+/// step aside until it has slowed. So does a drone climbing or coming down onto one that is,
+/// or in [`LOOKAHEAD_S`] will be, within [`SEPARATION_M`] of it horizontally, unless the two
+/// are level (within [`LEVEL_M`]): one landing waits above one crossing under it. Where two
+/// drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that: to the first such place
@@ -83,10 +86,26 @@ pub(crate) fn separate(
                 && closing > CLOSING_MPS
                 && to.length() - stopping_m(closing) - stopping_m(coming) < separation
         };
+        // Vertically the same, for one that is or will be (in LOOKAHEAD_S) beside it: a drone
+        // coming down onto its pad through the layer another crosses waits above it.
+        let beside = |j: usize, (pj, _): (DVec3, DVec3)| {
+            let apart = |a: DVec3, b: DVec3| a.truncate().distance(b.truncate()) >= separation;
+            let ahead = positions[k].zip(positions[j]);
+            !apart(pk, pj) || ahead.is_some_and(|(a, b)| !apart(a, b))
+        };
+        // (Level with it, moving up or down does not close on it.)
+        let above_below = |&(pj, vj): &(DVec3, DVec3)| {
+            let dz = pj.z - pk.z;
+            let closing = vk.z * dz.signum();
+            let coming = (-vj.z * dz.signum()).max(0.0);
+            dz.abs() > LEVEL_M
+                && closing > CLOSING_MPS
+                && dz.abs() - stopping_m(closing) - stopping_m(coming) < separation
+        };
         let brakes = (0..setpoints.len())
             .filter(|&j| j != k && flying[j])
-            .filter_map(|j| motion[j])
-            .any(|m| too_close(&m));
+            .filter_map(|j| motion[j].map(|m| (j, m)))
+            .any(|(j, m)| too_close(&m) || (beside(j, m) && above_below(&m)));
         if brakes {
             brake(&mut setpoints[k], k, pk, &mut braked);
         }
@@ -328,6 +347,33 @@ mod tests {
                 "from {from}"
             );
         }
+    }
+
+    #[test]
+    fn a_drone_coming_down_waits_above_one_passing_under_it() {
+        // The seed-20 walking plaza, ten drones replanning every 5 s in a 6 m/s wind with
+        // 2 m/s gusts on an estimate off by σ = 0.5 m: at the watch's end d1 came down onto
+        // its pad at 3 m/s from its 10 m layer as d9 crossed the pad row at 8 m on its way
+        // home, and they touched at 612.7 s. Coming down 1.8 m above one that will be under it
+        // in half a second, d0 brakes where it is (and d1, the higher index, steps aside).
+        let mut setpoints = [at(0.0, 0.0), at(6.0, 4.0)];
+        setpoints[0].position.z = 2.0;
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 9.6), DVec3::new(0.0, 0.0, -3.0))),
+            Some((DVec3::new(-1.5, 0.0, 7.8), DVec3::new(3.5, 0.0, 0.0))),
+        ];
+        apart(&mut setpoints, &motion);
+        assert_eq!(setpoints[0].position, DVec3::new(0.0, 0.0, 9.6));
+        assert_eq!(setpoints[0].velocity, DVec3::ZERO);
+        // With the other 5 m aside and staying there, it comes down.
+        let mut setpoints = [at(0.0, 0.0), at(0.0, 5.0)];
+        setpoints[0].position.z = 2.0;
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 9.6), DVec3::new(0.0, 0.0, -3.0))),
+            Some((DVec3::new(0.0, 5.0, 7.8), DVec3::ZERO)),
+        ];
+        apart(&mut setpoints, &motion);
+        assert_eq!(setpoints[0].position.z, 2.0);
     }
 
     #[test]
