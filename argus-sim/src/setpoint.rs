@@ -77,35 +77,37 @@ pub(crate) fn separate(
         let Some((pk, vk)) = motion[k] else {
             continue;
         };
-        let too_close = |&(pj, vj): &(DVec3, DVec3)| {
+        // Closing at `closing` on one `gap` away that comes at it at `coming`, it could not
+        // stop SEPARATION_M short: both ways to a stop count, the other braking as late.
+        let cannot_stop = |closing: f64, coming: f64, gap: f64| {
+            closing > CLOSING_MPS && gap - stopping_m(closing) - stopping_m(coming) < separation
+        };
+        let too_close = |(pj, vj): (DVec3, DVec3)| {
             let to = (pj - pk).truncate();
             let closing = vk.truncate().dot(to.normalize_or_zero());
-            // The other may be closing too, and braking as late: both ways to a stop count.
             let coming = vj.truncate().dot(-to.normalize_or_zero()).max(0.0);
-            (pj.z - pk.z).abs() < separation
-                && closing > CLOSING_MPS
-                && to.length() - stopping_m(closing) - stopping_m(coming) < separation
+            (pj.z - pk.z).abs() < separation && cannot_stop(closing, coming, to.length())
         };
-        // Vertically the same, for one that is or will be (in LOOKAHEAD_S) beside it: a drone
+        // Vertically the same, for one that is or will be (in LOOKAHEAD_S) beside it and not
+        // level with it (moving up or down does not close on one level with it): a drone
         // coming down onto its pad through the layer another crosses waits above it.
-        let beside = |j: usize, (pj, _): (DVec3, DVec3)| {
-            let apart = |a: DVec3, b: DVec3| a.truncate().distance(b.truncate()) >= separation;
-            let ahead = positions[k].zip(positions[j]);
-            !apart(pk, pj) || ahead.is_some_and(|(a, b)| !apart(a, b))
+        let beside = |j: usize, pj: DVec3| {
+            let near = |a: DVec3, b: DVec3| a.truncate().distance(b.truncate()) < separation;
+            near(pk, pj)
+                || positions[k]
+                    .zip(positions[j])
+                    .is_some_and(|(a, b)| near(a, b))
         };
-        // (Level with it, moving up or down does not close on it.)
-        let above_below = |&(pj, vj): &(DVec3, DVec3)| {
+        let above_below = |(pj, vj): (DVec3, DVec3)| {
             let dz = pj.z - pk.z;
             let closing = vk.z * dz.signum();
             let coming = (-vj.z * dz.signum()).max(0.0);
-            dz.abs() > LEVEL_M
-                && closing > CLOSING_MPS
-                && dz.abs() - stopping_m(closing) - stopping_m(coming) < separation
+            dz.abs() > LEVEL_M && cannot_stop(closing, coming, dz.abs())
         };
         let brakes = (0..setpoints.len())
             .filter(|&j| j != k && flying[j])
             .filter_map(|j| motion[j].map(|m| (j, m)))
-            .any(|(j, m)| too_close(&m) || (beside(j, m) && above_below(&m)));
+            .any(|(j, m)| too_close(m) || (beside(j, m.0) && above_below(m)));
         if brakes {
             brake(&mut setpoints[k], k, pk, &mut braked);
         }
@@ -224,8 +226,10 @@ pub(crate) fn separate(
     }
 }
 
-/// A drone giving way with no place beside it free rises unless one it gives way to is
-/// more than this above it, m: level with it, it rises clear of it.
+/// Two drones less than this apart in altitude are level, m: a drone giving way with no
+/// place beside it free rises unless one it gives way to is more than this above it (level
+/// with it, it rises clear of it), and a drone climbing or coming down brakes only for one
+/// more than this above or below it.
 pub const LEVEL_M: f64 = 0.3;
 
 /// How far a drone closing at `closing_mps` goes before it stops, m: a quarter second to
