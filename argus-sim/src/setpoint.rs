@@ -2,6 +2,7 @@
 //! flying drones apart.
 
 use crate::controller::Setpoint;
+use crate::path::CLEARANCE_M;
 use argus_core::geometry::{point_segment_distance, Segment};
 use argus_core::Scenario;
 use glam::DVec3;
@@ -33,7 +34,8 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
 /// other); else upwards, unless one it conflicts with is more than [`LEVEL_M`] above it
 /// (rising, it would fly into one coming down onto it): then downwards where that is clear
-/// of the scene, else it holds where it is. It is held there, while each drone of the lower
+/// of the scene and [`CLEARANCE_M`] above the tallest target that moves (a walker walks in
+/// under a drone that sank where the ground was clear), else it holds where it is. It is held there, while each drone of the lower
 /// index it conflicts with brakes if it closes on it faster than [`CLOSING_MPS`] (whatever
 /// it does, when it holds), unless it is stepping aside from a third itself; their tasks
 /// move the setpoints on once the conflict is over. The
@@ -53,6 +55,13 @@ pub(crate) fn separate(
     held: &mut [Option<DVec3>],
 ) {
     let separation = SEPARATION_M + margin_m;
+    // A drone giving way sinks no lower than CLEARANCE_M above the tallest target that walks:
+    // the scene below it is clear when it sinks, but the walkers walk in under it.
+    let heads = now
+        .tracks
+        .iter()
+        .map(|track| now.targets[track.target].top() + CLEARANCE_M)
+        .fold(0.0, f64::max);
     // A braking drone holds the point where it began to brake, not wherever it has got to:
     // in wind, a setpoint that follows the drone lets the gusts push it on into the other.
     let mut braked = vec![false; setpoints.len()];
@@ -162,14 +171,15 @@ pub(crate) fn separate(
         });
         // With no place beside it free, it rises; but not into one it gives way to that is
         // above it (which may be coming down onto it): then it sinks, where that is clear of
-        // the scene, or else holds where it is.
+        // the scene and above the walkers' heads, or else holds where it is.
         let above = conflicts
             .iter()
             .any(|&j| positions[j].is_some_and(|there| there.z > here.z + LEVEL_M));
         let sink = here - DVec3::Z * separation;
         let holds = place.is_none()
             && above
-            && !crate::path::clear(now, here.truncate(), here.truncate(), sink.z);
+            && (sink.z < heads
+                || !crate::path::clear(now, here.truncate(), here.truncate(), sink.z));
         setpoints[k].position = match (place, motion[k]) {
             (Some(p), _) => p,
             (None, Some((now_at, _))) if holds => now_at,
@@ -502,6 +512,68 @@ mod tests {
             &motion,
             &[true; 6],
             &kiosk,
+            0.0,
+            &mut [None; 6],
+        );
+        assert_eq!(setpoints[1].position, d1);
+        assert_eq!(setpoints[0].position, d0);
+    }
+
+    #[test]
+    fn a_drone_giving_way_does_not_sink_onto_the_walkers_heads() {
+        // As above: d1, at 4 m, has nowhere to step aside and d0 comes down onto it. A walker
+        // 2 m tall strolls 4 m away, nowhere below d1, so the ground under d1 is clear: but
+        // sunk to 2.8 m it would be within CLEARANCE_M of the walker's head, and the walker
+        // could walk in under it (on the seed-30 plaza, 20 drones replanning every 5 s in a 6 m/s
+        // wind, σ 0.5 m, d14 sank to 1.6 m and a walker walked into it at 211.0 s). It holds.
+        let d1 = DVec3::new(0.0, 0.0, 4.0);
+        let d0 = DVec3::new(0.3, 0.0, 5.0);
+        let blockers = [(-0.9, 0.0), (0.3, -1.2), (0.3, 1.2), (1.5, 0.0)];
+        let mut setpoints = [
+            at(0.3, 0.0),
+            at(0.0, 0.0),
+            at(-0.9, 0.0),
+            at(0.3, 0.0),
+            at(0.3, 0.0),
+            at(1.5, 0.0),
+        ];
+        setpoints[0].position = DVec3::new(0.3, 0.0, 3.0);
+        let mut motion = [None; 6];
+        motion[0] = Some((d0, DVec3::new(0.0, 0.0, -0.4)));
+        motion[1] = Some((d1, DVec3::ZERO));
+        for (i, (x, y)) in blockers.into_iter().enumerate() {
+            motion[i + 2] = Some((DVec3::new(x, y, 4.0), DVec3::ZERO));
+        }
+        let walker = argus_core::file::parse_scenario(
+            r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
+                "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
+                             "height": 2.0}],
+                "tracks": [{"target": "p", "waypoints": [{"t": 10, "at": [0, 0]}]}]}"#,
+            "walker.json",
+            "walker",
+        )
+        .unwrap();
+        let standing = Scenario {
+            tracks: vec![],
+            ..walker.clone()
+        };
+        // Standing, the walker is scenery that does not come: d1 sinks as on open ground.
+        let mut sinking = setpoints;
+        separate(
+            &mut sinking,
+            &motion,
+            &[true; 6],
+            &standing,
+            0.0,
+            &mut [None; 6],
+        );
+        assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
+        // Walking, it may come: d1 holds, and d0 stops for it.
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 6],
+            &walker,
             0.0,
             &mut [None; 6],
         );

@@ -540,6 +540,7 @@ impl<'a> Run<'a> {
         truth: &[Option<Truth>],
     ) -> Vec<Option<(DVec3, f64, f64)>> {
         let (o, v, dt) = (self.o, &self.o.vehicle, self.dt);
+        let cruising = v.cruising(o.speed_mps);
         let flying: Vec<bool> = self
             .phase
             .iter()
@@ -588,7 +589,7 @@ impl<'a> Run<'a> {
                     }
                     sp.position -= d.force() / (v.mass_kg * o.gains.kx);
                 }
-                control(v, &o.gains, &state, &sp)
+                control(&cruising, &o.gains, &state, &sp)
             } else {
                 // On the ground the observer starts afresh for the next take-off.
                 self.disturbance[k].reset();

@@ -41,9 +41,16 @@ pub struct Vehicle {
     pub radius_m: f64,
     /// Largest tilt the controller commands, radians.
     pub max_tilt: f64,
-    /// Largest speed the controller commands, m/s.
+    /// Largest speed the controller commands, m/s; flown at a cruise speed, at least
+    /// [`SPEED_HEADROOM`] times that ([`Vehicle::cruising`]).
     pub max_speed_mps: f64,
 }
+
+/// How much faster than its cruise speed the controller lets a drone fly, at the least: a
+/// drone that lags its setpoint catches up with it instead of falling ever farther behind and
+/// cutting the corners of its way (flown at 8 m/s under a 5 m/s limit, drones lagged their
+/// setpoints by 18 m and flew into the buildings their ways went round).
+pub const SPEED_HEADROOM: f64 = 1.25;
 
 impl Default for Vehicle {
     fn default() -> Self {
@@ -90,6 +97,21 @@ impl Vehicle {
             radius_m: spec.radius_m.unwrap_or(d.radius_m),
             max_tilt: spec.max_tilt_deg.map_or(d.max_tilt, f64::to_radians),
             ..d
+        }
+    }
+
+    /// This vehicle flown at a cruise speed of `speed_mps`: its controller's speed limit
+    /// raised to [`SPEED_HEADROOM`] times that where it is lower.
+    ///
+    /// ```
+    /// let v = argus_sim::Vehicle::default();
+    /// assert_eq!(v.cruising(4.0).max_speed_mps, 5.0);
+    /// assert_eq!(v.cruising(8.0).max_speed_mps, 10.0);
+    /// ```
+    pub fn cruising(&self, speed_mps: f64) -> Vehicle {
+        Vehicle {
+            max_speed_mps: self.max_speed_mps.max(SPEED_HEADROOM * speed_mps),
+            ..self.clone()
         }
     }
 
