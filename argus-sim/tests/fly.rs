@@ -168,3 +168,23 @@ fn survivors_take_over_a_failed_drones_viewpoints() {
     assert!(r.captures.iter().all(|c| c.drone != 0 || c.t < 10.0));
     assert_eq!(r.captured().len(), small.targets.len());
 }
+
+#[test]
+fn a_fleet_flown_faster_than_the_default_speed_limit_keeps_off_the_buildings() {
+    // At 8 m/s, above the default vehicle's 5 m/s limit: under that limit the drones fell
+    // ever farther behind their setpoints and cut the corners of their ways round the
+    // buildings (here building6, building1 and building3). The controller's limit rises with
+    // the cruise speed (`Vehicle::cruising`).
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let plan = with_routes(argus_3d::plan(&s, &Default::default()).unwrap(), 3);
+    let fleet = argus_core::model::Fleet::with_drones(3);
+    let o = SimOptions {
+        speed_mps: 8.0,
+        ..SimOptions::for_fleet(&fleet, argus_sim::Environment::of(&fleet))
+    };
+    assert!(o.speed_mps > o.vehicle.max_speed_mps);
+    let r = simulate(&s, &plan, &o).unwrap();
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed, "all landed within {} s", r.duration_s);
+    assert_eq!(r.captures.len(), plan.cameras.len());
+}
