@@ -35,10 +35,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// other); else upwards, unless one it conflicts with is more than [`LEVEL_M`] above it
 /// (rising, it would fly into one coming down onto it): then downwards where that is clear
 /// of the scene and [`CLEARANCE_M`] above the tallest target that moves (a walker walks in
-/// under a drone that sank where the ground was clear), else it holds where it is. It is held there, while each drone of the lower
-/// index it conflicts with brakes if it closes on it faster than [`CLOSING_MPS`] (whatever
-/// it does, when it holds), unless it is stepping aside from a third itself; their tasks
-/// move the setpoints on once the conflict is over. The
+/// under a drone that sank where the ground was clear), else it holds where it is. It is
+/// held there, while each drone of the lower index it conflicts with brakes if it closes on
+/// it faster than [`CLOSING_MPS`] (whatever it does, when it holds), unless it is stepping
+/// aside from a third itself; their tasks move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
@@ -468,14 +468,15 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_drone_with_nowhere_to_step_aside_does_not_rise_into_one_coming_down_onto_it() {
-        // d1 hovers at 4 m; d0 comes down at 0.4 m/s onto it from 1 m above, 0.3 m to the east;
-        // d2–d5 hover where d1 would step aside to. Rising, d1 would fly into d0 (on the
-        // seed-17 plaza, 20 drones in a 6 m/s wind, one did at 33.6 s). On open ground it
-        // sinks out of d0's way.
-        let d1 = DVec3::new(0.0, 0.0, 4.0);
-        let d0 = DVec3::new(0.3, 0.0, 5.0);
+    /// Where [`cornered`] has d0 and d1.
+    const D0: DVec3 = DVec3::new(0.3, 0.0, 5.0);
+    const D1: DVec3 = DVec3::new(0.0, 0.0, 4.0);
+
+    /// d1 hovers at 4 m ([`D1`]); d0 comes down at 0.4 m/s onto it from 1 m above, 0.3 m to
+    /// the east ([`D0`]); d2–d5 hover where d1 would step aside to. The setpoints and the
+    /// motion.
+    fn cornered() -> ([Setpoint; 6], [Option<(DVec3, DVec3)>; 6]) {
+        let (d0, d1) = (D0, D1);
         let blockers = [(-0.9, 0.0), (0.3, -1.2), (0.3, 1.2), (1.5, 0.0)];
         let mut setpoints = [
             at(0.3, 0.0),
@@ -494,6 +495,14 @@ mod tests {
         for (i, (x, y)) in blockers.into_iter().enumerate() {
             motion[i + 2] = Some((DVec3::new(x, y, 4.0), DVec3::ZERO));
         }
+        (setpoints, motion)
+    }
+
+    #[test]
+    fn a_drone_with_nowhere_to_step_aside_does_not_rise_into_one_coming_down_onto_it() {
+        // Cornered, rising, d1 would fly into d0 (on the seed-17 plaza, 20 drones in a 6 m/s
+        // wind, one did at 33.6 s). On open ground it sinks out of d0's way.
+        let ((mut setpoints, motion), d0, d1) = (cornered(), D0, D1);
         let mut sinking = setpoints;
         apart(&mut sinking, &motion);
         assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
@@ -521,29 +530,12 @@ mod tests {
 
     #[test]
     fn a_drone_giving_way_does_not_sink_onto_the_walkers_heads() {
-        // As above: d1, at 4 m, has nowhere to step aside and d0 comes down onto it. A walker
-        // 2 m tall strolls 4 m away, nowhere below d1, so the ground under d1 is clear: but
-        // sunk to 2.8 m it would be within CLEARANCE_M of the walker's head, and the walker
-        // could walk in under it (on the seed-30 plaza, 20 drones replanning every 5 s in a 6 m/s
-        // wind, σ 0.5 m, d14 sank to 1.6 m and a walker walked into it at 211.0 s). It holds.
-        let d1 = DVec3::new(0.0, 0.0, 4.0);
-        let d0 = DVec3::new(0.3, 0.0, 5.0);
-        let blockers = [(-0.9, 0.0), (0.3, -1.2), (0.3, 1.2), (1.5, 0.0)];
-        let mut setpoints = [
-            at(0.3, 0.0),
-            at(0.0, 0.0),
-            at(-0.9, 0.0),
-            at(0.3, 0.0),
-            at(0.3, 0.0),
-            at(1.5, 0.0),
-        ];
-        setpoints[0].position = DVec3::new(0.3, 0.0, 3.0);
-        let mut motion = [None; 6];
-        motion[0] = Some((d0, DVec3::new(0.0, 0.0, -0.4)));
-        motion[1] = Some((d1, DVec3::ZERO));
-        for (i, (x, y)) in blockers.into_iter().enumerate() {
-            motion[i + 2] = Some((DVec3::new(x, y, 4.0), DVec3::ZERO));
-        }
+        // Cornered, d1 would sink. A walker 2 m tall strolls 4 m away, nowhere below d1, so
+        // the ground under d1 is clear: but sunk to 2.8 m it would be within CLEARANCE_M of
+        // the walker's head, and the walker could walk in under it (on the seed-30 plaza, 20
+        // drones replanning every 5 s in a 6 m/s wind, σ 0.5 m, d14 sank to 1.6 m and a walker
+        // walked into it at 211.0 s). It holds.
+        let ((mut setpoints, motion), d0, d1) = (cornered(), D0, D1);
         let walker = argus_core::file::parse_scenario(
             r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
                 "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
