@@ -55,13 +55,6 @@ pub(crate) fn separate(
     held: &mut [Option<DVec3>],
 ) {
     let separation = SEPARATION_M + margin_m;
-    // A drone giving way sinks no lower than CLEARANCE_M above the tallest target that walks:
-    // the scene below it is clear when it sinks, but the walkers walk in under it.
-    let heads = now
-        .tracks
-        .iter()
-        .map(|track| now.targets[track.target].top() + CLEARANCE_M)
-        .fold(0.0, f64::max);
     // A braking drone holds the point where it began to brake, not wherever it has got to:
     // in wind, a setpoint that follows the drone lets the gusts push it on into the other.
     let mut braked = vec![false; setpoints.len()];
@@ -178,7 +171,7 @@ pub(crate) fn separate(
         let sink = here - DVec3::Z * separation;
         let holds = place.is_none()
             && above
-            && (sink.z < heads
+            && (sink.z < walkers_heads(now)
                 || !crate::path::clear(now, here.truncate(), here.truncate(), sink.z));
         setpoints[k].position = match (place, motion[k]) {
             (Some(p), _) => p,
@@ -234,6 +227,16 @@ pub(crate) fn separate(
             setpoints[k].velocity = DVec3::ZERO;
         }
     }
+}
+
+/// How low a drone giving way may sink in `now`, m: [`CLEARANCE_M`] above the tallest target
+/// that moves (the scene below it is clear when it sinks, but the walkers walk in under it);
+/// 0 where nothing moves.
+fn walkers_heads(now: &Scenario) -> f64 {
+    now.tracks
+        .iter()
+        .map(|track| now.targets[track.target].top() + CLEARANCE_M)
+        .fold(0.0, f64::max)
 }
 
 /// Two drones less than this apart in altitude are level, m: a drone giving way with no
@@ -304,6 +307,15 @@ mod tests {
         held: &mut [Option<DVec3>; N],
     ) {
         separate(setpoints, motion, &[true; N], &open_ground(), 0.0, held);
+    }
+
+    /// [`apart`] in `scene` instead of on open ground.
+    fn apart_in<const N: usize>(
+        scene: &Scenario,
+        setpoints: &mut [Setpoint; N],
+        motion: &[Option<(DVec3, DVec3)>; N],
+    ) {
+        separate(setpoints, motion, &[true; N], scene, 0.0, &mut [None; N]);
     }
 
     #[test]
@@ -516,14 +528,7 @@ mod tests {
             closed: false,
             height: Some(4.0),
         });
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true; 6],
-            &kiosk,
-            0.0,
-            &mut [None; 6],
-        );
+        apart_in(&kiosk, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
         assert_eq!(setpoints[0].position, d0);
     }
@@ -551,24 +556,10 @@ mod tests {
         };
         // Standing, the walker is scenery that does not come: d1 sinks as on open ground.
         let mut sinking = setpoints;
-        separate(
-            &mut sinking,
-            &motion,
-            &[true; 6],
-            &standing,
-            0.0,
-            &mut [None; 6],
-        );
+        apart_in(&standing, &mut sinking, &motion);
         assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
         // Walking, it may come: d1 holds, and d0 stops for it.
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true; 6],
-            &walker,
-            0.0,
-            &mut [None; 6],
-        );
+        apart_in(&walker, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
         assert_eq!(setpoints[0].position, d0);
     }

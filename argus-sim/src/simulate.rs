@@ -185,6 +185,9 @@ fn run(
 struct Run<'a> {
     scenario: &'a Scenario,
     o: &'a SimOptions,
+    /// The vehicle as its controller flies it at the options' cruise speed
+    /// ([`crate::Vehicle::cruising`]).
+    cruising: crate::Vehicle,
     /// The physics step, s.
     dt: f64,
     world: World,
@@ -230,6 +233,7 @@ impl<'a> Run<'a> {
         Run {
             scenario,
             o,
+            cruising: o.vehicle.cruising(o.speed_mps),
             dt: 1.0 / o.rate_hz,
             world: World::new(scenario, o, n),
             disturbances: Disturbances::new(o.environment, n),
@@ -540,7 +544,6 @@ impl<'a> Run<'a> {
         truth: &[Option<Truth>],
     ) -> Vec<Option<(DVec3, f64, f64)>> {
         let (o, v, dt) = (self.o, &self.o.vehicle, self.dt);
-        let cruising = v.cruising(o.speed_mps);
         let flying: Vec<bool> = self
             .phase
             .iter()
@@ -589,7 +592,7 @@ impl<'a> Run<'a> {
                     }
                     sp.position -= d.force() / (v.mass_kg * o.gains.kx);
                 }
-                control(&cruising, &o.gains, &state, &sp)
+                control(&self.cruising, &o.gains, &state, &sp)
             } else {
                 // On the ground the observer starts afresh for the next take-off.
                 self.disturbance[k].reset();
