@@ -99,8 +99,7 @@ fn bench_replan(c: &mut Criterion) {
             b.iter(|| {
                 let mut moved = watches.clone();
                 let mut held: Vec<&mut Watch> = moved.iter_mut().collect();
-                let free = vec![false; s.targets.len()];
-                refine_all(&Checker::new(&narrowed), &mut held, &free, 4.0, 1.0);
+                refine_all(&Checker::new(&narrowed), &mut held, &[], 4.0, 1.0);
                 moved
             })
         });

@@ -60,13 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let mut narrowed = now.clone();
             narrowed.camera = REFINE_MARGIN.narrow(&now.camera);
             let mut held: Vec<&mut Watch> = watches.iter_mut().collect();
-            refine_all(
-                &Checker::new(&narrowed),
-                &mut held,
-                &vec![false; n],
-                speed * STEP_S,
-                t,
-            );
+            refine_all(&Checker::new(&narrowed), &mut held, &[], speed * STEP_S, t);
         } else if mode == "follow" {
             for w in &mut watches {
                 (w.position, w.yaw) = w.follow(&now, w.position);

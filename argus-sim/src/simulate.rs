@@ -13,7 +13,7 @@ use crate::fleet::Fleet;
 use crate::mission::{homeward, Task};
 use crate::options::SimOptions;
 use crate::predict::Observer;
-use crate::refine::{look, refine_all, REFINE_MARGIN, REFINE_S};
+use crate::refine::{refine_all, REFINE_MARGIN, REFINE_S};
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
 use crate::setpoint::{separate, KEEP_OUT_M};
 use crate::surveil::{Surveillance, LEAD_S};
@@ -219,7 +219,7 @@ struct Run<'a> {
     observer: Observer,
     /// Watching: when the tracking drones next search for better poses ([`crate::refine`]), s.
     next_refine: f64,
-    /// Watching: where each drone in transit looks ([`look`]): pan and tilt, radians.
+    /// Watching: where each drone in transit looks ([`refine_all`]): pan and tilt, radians.
     looks: Vec<Option<(f64, f64)>>,
     /// Where each landing drone comes down ([`Run::touchdown`]).
     touchdown: Vec<Option<DVec3>>,
@@ -369,61 +369,46 @@ impl<'a> Run<'a> {
         Ok(())
     }
 
-    /// Every tracking drone's watch moved to the best pose near it ([`refine_all`]) for where
-    /// the targets will be in [`REFINE_S`], in drone order, the targets of the watches drones
-    /// fly to left to them; then where each drone in transit looks ([`look`]), at what no
-    /// drone holding its watch keeps in view.
+    /// The fleet's local search ([`refine_all`]) for where the targets will be in
+    /// [`REFINE_S`]: every tracking drone's watch moved to a pose near it and every drone in
+    /// transit pointed ([`Run::looks`]), together for the targets they cover.
     fn refine(&mut self, t: f64) {
         let seen = self.observer.last_seen().unwrap_or(t);
         let solid = decided_on(&self.solid, &self.now);
         let mut ahead = self.observer.predicted(solid, t - seen + REFINE_S);
         ahead.camera = REFINE_MARGIN.narrow(&ahead.camera);
-        let mut claimed = vec![false; ahead.targets.len()];
-        let mut held: Vec<&mut Watch> = Vec::new();
-        for (tasks, phase) in self.tasks.iter_mut().zip(&self.phase) {
-            let current = match phase {
-                Phase::Task { i, .. } => Some(*i),
-                // A failed or landed drone watches nothing.
-                Phase::Failed | Phase::Done => continue,
+        // The drones in transit, from where they will be.
+        let transit: Vec<usize> = (0..self.drones())
+            .filter(|&k| in_transit(&self.phase[k], &self.tasks[k]))
+            .collect();
+        let transits: Vec<DVec3> = transit
+            .iter()
+            .map(|&k| self.setpoints[k].position + self.setpoints[k].velocity * REFINE_S)
+            .collect();
+        // The watches held now (a failed or landed drone watches nothing).
+        let mut held: Vec<&mut Watch> = self
+            .tasks
+            .iter_mut()
+            .zip(&self.phase)
+            .filter_map(|(tasks, phase)| match phase {
+                Phase::Task { i, .. } => match tasks.get_mut(*i) {
+                    Some(Task::Track(w)) => Some(w.as_mut()),
+                    _ => None,
+                },
                 _ => None,
-            };
-            for (i, task) in tasks.iter_mut().enumerate() {
-                if let Task::Track(w) = task {
-                    if Some(i) == current {
-                        held.push(w.as_mut());
-                    } else {
-                        for &x in &w.targets {
-                            claimed[x] = true;
-                        }
-                    }
-                }
-            }
-        }
+            })
+            .collect();
         let reach = self.o.speed_mps * REFINE_S;
-        let checker = Checker::new(&ahead);
-        refine_all(&checker, &mut held, &claimed, reach, t + REFINE_S);
-        // The drones in transit look, from where they will be, at what no drone holding its
-        // watch keeps in view: what the others are still flying to is not in view yet.
-        let mut claimed = vec![false; ahead.targets.len()];
-        for w in &held {
-            for &x in &w.targets {
-                claimed[x] = true;
-            }
-        }
-        for k in 0..self.drones() {
-            self.looks[k] = None;
-            if !in_transit(&self.phase[k], &self.tasks[k]) {
-                continue;
-            }
-            let sp = &self.setpoints[k];
-            if let Some((pan, tilt, covers)) =
-                look(&checker, sp.position + sp.velocity * REFINE_S, &claimed)
-            {
-                for x in covers {
-                    claimed[x] = true;
-                }
-                self.looks[k] = Some((pan, tilt));
-            }
+        let looks = refine_all(
+            &Checker::new(&ahead),
+            &mut held,
+            &transits,
+            reach,
+            t + REFINE_S,
+        );
+        self.looks.fill(None);
+        for (k, l) in transit.into_iter().zip(looks) {
+            self.looks[k] = l;
         }
     }
 
