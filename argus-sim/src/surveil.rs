@@ -9,8 +9,8 @@
 //! drone is not pulled away for a marginal gain). A target whose drone changes is handed
 //! over. Between replans each drone moves with the group it watches
 //! ([`Watch::follow`](crate::watch::Watch::follow)), and every
-//! [`REFINE_S`](crate::refine::REFINE_S) searches for the pose
-//! near it that keeps the most of its targets, and of those no other drone has, in view
+//! [`REFINE_S`](crate::refine::REFINE_S) the fleet searches together for the poses near the
+//! drones that keep the most targets in view, each drone's own first
 //! ([`crate::refine`]).
 
 use crate::path::clear_beside;
