@@ -165,7 +165,7 @@ fn looks(checker: &Checker<'_>, at: DVec3) -> Vec<Candidate> {
 /// refine_all(&checker, &mut [&mut w], &[], 4.0, 1.0);
 /// assert_eq!((w.targets.as_slice(), w.since_s), (&[0][..], 1.0));
 /// assert!(w.position.distance(beside.position) <= 4.0 + 1e-9);
-/// // Two drones in front of it: it stays the first one's, whose own it is.
+/// // Two drones in front of it: it stays with the one whose own it is, listed second.
 /// let (mut a, mut b) = (Watch { position: DVec3::new(4.0, 0.0, 2.0),
 ///     yaw: std::f64::consts::PI, ..behind.clone() },
 ///     Watch { position: DVec3::new(5.0, 3.0, 2.0), yaw: std::f64::consts::PI,
