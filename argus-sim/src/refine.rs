@@ -9,7 +9,7 @@ use crate::checker::Checker;
 use crate::path::clear_beside;
 use crate::surveil::SPACING_M;
 use crate::watch::Watch;
-use argus_core::geometry::{normalize_signed, point_segment_distance};
+use argus_core::geometry::normalize_signed;
 use glam::{DVec2, DVec3};
 
 /// How often a tracking drone searches for a better pose, s; the rings of the search are as
@@ -53,21 +53,12 @@ struct Candidate {
     covers: Vec<usize>,
 }
 
-/// The targets within `range` of `at`, the only ones a camera there may cover.
-fn within(checker: &Checker<'_>, at: DVec3, range: f64) -> Vec<usize> {
-    let now = checker.scenario();
-    (0..now.targets.len())
-        .filter(|&t| point_segment_distance(at.truncate(), &now.targets[t].segment()) <= range)
-        .collect()
-}
-
 /// The poses a watching drone tries: its position and those on [`RINGS`] about it within
 /// `reach_m`, each at the pans [`TURNS_DEG`] from its pan; a moved one [`SPACING_M`] from
 /// every position in `others`, its straight way from the watch clear by `w.clearance_m`
 /// ([`clear_beside`]). The first is the watch's own pose.
 fn search(checker: &Checker<'_>, w: &Watch, reach_m: f64, others: &[DVec3]) -> Vec<Candidate> {
     let now = checker.scenario();
-    let near = within(checker, w.position, now.camera.r_max + reach_m);
     let positions = std::iter::once(w.position).chain(RINGS.iter().flat_map(|share| {
         (0..8).map(move |j| {
             let dir = DVec2::from_angle(j as f64 * std::f64::consts::FRAC_PI_4);
@@ -89,11 +80,7 @@ fn search(checker: &Checker<'_>, w: &Watch, reach_m: f64, others: &[DVec3]) -> V
                 tilt: w.tilt,
                 moved: moved > 0.0,
                 cost: moved / reach_m.max(1e-9) + f64::abs(turn) / 30.0,
-                covers: near
-                    .iter()
-                    .copied()
-                    .filter(|&t| checker.covers(at, yaw, w.tilt, t))
-                    .collect(),
+                covers: checker.covered(at, yaw, w.tilt),
             });
         }
     }
@@ -104,24 +91,18 @@ fn search(checker: &Checker<'_>, w: &Watch, reach_m: f64, others: &[DVec3]) -> V
 /// [`LOOK_TILTS_DEG`] (level in 2D), the earlier pan, then tilt, first.
 fn looks(checker: &Checker<'_>, at: DVec3) -> Vec<Candidate> {
     let now = checker.scenario();
-    let near = within(checker, at, now.camera.r_max);
     let tilts: &[f64] = if now.is_3d() { &LOOK_TILTS_DEG } else { &[0.0] };
     let mut out = Vec::new();
     for j in 0..LOOK_PANS {
         let yaw = normalize_signed(j as f64 * std::f64::consts::TAU / LOOK_PANS as f64);
         for tilt in tilts.iter().map(|d| d.to_radians()) {
-            let covers = near
-                .iter()
-                .copied()
-                .filter(|&t| checker.covers(at, yaw, tilt, t))
-                .collect();
             out.push(Candidate {
                 at,
                 yaw,
                 tilt,
                 moved: false,
                 cost: 0.0,
-                covers,
+                covers: checker.covered(at, yaw, tilt),
             });
         }
     }
