@@ -7,7 +7,8 @@
 //! beside each, in the same run, and so is one local search of the 10 drones' watches
 //! ([`refine_all`], what each tracking drone does every second between replans), and the
 //! replan with the BCPF boundaries sampled as finely as a static plan's (the baseline of
-//! [`WATCH_EPS_A`]).
+//! [`WATCH_EPS_A`]), and what the offers' poses cover by [`Checker::covered`] against every
+//! target put to the predicate in turn (its baseline).
 //!
 //! `cargo bench -p argus-sim --bench replan`
 
@@ -103,6 +104,28 @@ fn bench_replan(c: &mut Criterion) {
                 moved
             })
         });
+        let checker = Checker::new(&s);
+        group.bench_function(format!("{name}: what the offers' poses cover"), |b| {
+            b.iter(|| {
+                all.iter()
+                    .map(|o| checker.covered(o.position, o.yaw, o.tilt).len())
+                    .sum::<usize>()
+            })
+        });
+        group.bench_function(
+            format!("{name}: the same, every target put to the predicate (baseline)"),
+            |b| {
+                b.iter(|| {
+                    all.iter()
+                        .map(|o| {
+                            (0..s.targets.len())
+                                .filter(|&t| checker.covers(o.position, o.yaw, o.tilt, t))
+                                .count()
+                        })
+                        .sum::<usize>()
+                })
+            },
+        );
     }
     group.finish();
 }
