@@ -31,6 +31,7 @@ use argus_sim::checker::Checker;
 use argus_sim::path::CLEARANCE_M;
 use argus_sim::predict::{Motion, Observer};
 use argus_sim::surveil::{choose, offers, static_planner};
+use argus_sim::watch::Offer;
 use glam::DVec3;
 
 /// The time between layers, s.
@@ -40,16 +41,7 @@ const LOOKBACK: usize = 12;
 /// Subgradient steps of the Lagrangian bound.
 const ITERATIONS: usize = 300;
 
-/// One configuration of a layer.
-struct Node {
-    position: DVec3,
-    yaw: f64,
-    tilt: f64,
-    /// The targets it fully covers, by the exact predicate.
-    covers: Vec<usize>,
-}
-
-/// The layers' sample times, with where the drones start and how fast they fly.
+/// The layers' sample times and how fast the drones fly.
 struct Clock<'a> {
     times: &'a [f64],
     speed_mps: f64,
@@ -81,7 +73,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.place_targets(t, &mut now.targets);
         let layer = layer(&now, fleet.altitude)?;
         let mut seen = vec![false; n];
-        for o in choose_nodes(&layer, n, k) {
+        for o in choose(&layer, n, k) {
             for &x in &layer[o].covers {
                 seen[x] = true;
             }
@@ -123,34 +115,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// The configurations covering something for the targets of `now`.
-fn layer(now: &Scenario, altitude: f64) -> Result<Vec<Node>, argus_core::PlanError> {
+/// The configurations covering something for the targets of `now`, each one's cover by the
+/// exact predicate.
+fn layer(now: &Scenario, altitude: f64) -> Result<Vec<Offer>, argus_core::PlanError> {
     let checker = Checker::new(now);
-    Ok(offers(&static_planner(now)?, now, altitude, CLEARANCE_M)
-        .into_iter()
-        .map(|o| Node {
-            covers: checker.covered(o.position, o.yaw, o.tilt),
-            position: o.position,
-            yaw: o.yaw,
-            tilt: o.tilt,
-        })
-        .filter(|o| !o.covers.is_empty())
-        .collect())
-}
-
-/// The teleport bound's greedy choice of `k` of `layer`.
-fn choose_nodes(layer: &[Node], targets: usize, k: usize) -> Vec<usize> {
-    let all: Vec<argus_sim::watch::Offer> = layer
-        .iter()
-        .map(|o| argus_sim::watch::Offer {
-            holder: None,
-            position: o.position,
-            yaw: o.yaw,
-            tilt: o.tilt,
-            covers: o.covers.clone(),
-        })
-        .collect();
-    choose(&all, targets, k)
+    let mut all = offers(&static_planner(now)?, now, altitude, CLEARANCE_M);
+    for o in &mut all {
+        o.covers = checker.covered(o.position, o.yaw, o.tilt);
+    }
+    all.retain(|o| !o.covers.is_empty());
+    Ok(all)
 }
 
 fn count(seen: &[bool]) -> usize {
@@ -160,7 +134,7 @@ fn count(seen: &[bool]) -> usize {
 /// The path of most weight (`w[j][o]` for configuration `o` of layer `j`) that starts at
 /// `from` at layer `j0`'s time, over layers `j0..j1`: its weight and its (layer, node)s.
 fn best_path(
-    layers: &[Vec<Node>],
+    layers: &[Vec<Offer>],
     clock: &Clock,
     w: &[Vec<f64>],
     from: DVec3,
@@ -221,7 +195,7 @@ fn best_path(
 }
 
 /// Each node's count of the targets it covers that `taken` leaves.
-fn uncovered(layers: &[Vec<Node>], taken: &[Vec<bool>]) -> Vec<Vec<f64>> {
+fn uncovered(layers: &[Vec<Offer>], taken: &[Vec<bool>]) -> Vec<Vec<f64>> {
     layers
         .iter()
         .zip(taken)
@@ -234,7 +208,7 @@ fn uncovered(layers: &[Vec<Node>], taken: &[Vec<bool>]) -> Vec<Vec<f64>> {
 }
 
 /// (target, time) pairs the clairvoyant greedy fleet covers.
-fn clairvoyant(layers: &[Vec<Node>], clock: &Clock, depot: DVec3, k: usize, n: usize) -> f64 {
+fn clairvoyant(layers: &[Vec<Offer>], clock: &Clock, depot: DVec3, k: usize, n: usize) -> f64 {
     let mut taken = vec![vec![false; n]; layers.len()];
     for _ in 0..k {
         let w = uncovered(layers, &taken);
@@ -250,7 +224,7 @@ fn clairvoyant(layers: &[Vec<Node>], clock: &Clock, depot: DVec3, k: usize, n: u
 /// The least Lagrangian bound found on the (target, time) pairs any `k` hopping drones cover;
 /// `reached` (what some fleet covers) sets the steps.
 fn lagrangian(
-    layers: &[Vec<Node>],
+    layers: &[Vec<Offer>],
     clock: &Clock,
     depot: DVec3,
     k: usize,
@@ -299,7 +273,7 @@ fn lagrangian(
 
 /// A drone's flight for one step towards the first node of `path` after those of layer
 /// `j`: it stands at a node of `j` if the path begins there.
-fn fly(at: &mut DVec3, path: &[(usize, usize)], layers: &[Vec<Node>], j: usize, v: f64) {
+fn fly(at: &mut DVec3, path: &[(usize, usize)], layers: &[Vec<Offer>], j: usize, v: f64) {
     if let Some(&(i, o)) = path.iter().find(|&&(i, _)| i > j) {
         let to = layers[i][o].position - *at;
         let step = v * STEP_S;
@@ -314,7 +288,7 @@ fn fly(at: &mut DVec3, path: &[(usize, usize)], layers: &[Vec<Node>], j: usize, 
 /// (target, time) pairs the clairvoyant fleet covers replanning every layer over the next
 /// `ahead` layers.
 fn receding(
-    layers: &[Vec<Node>],
+    layers: &[Vec<Offer>],
     clock: &Clock,
     depot: DVec3,
     k: usize,
@@ -413,8 +387,8 @@ fn predicted(
             }
             match path.first() {
                 Some(&(1, o)) => {
-                    let node = &layers[1][o];
-                    (*at, *pose) = (node.position, Some((node.yaw, node.tilt)));
+                    let to = &layers[1][o];
+                    (*at, *pose) = (to.position, Some((to.yaw, to.tilt)));
                 }
                 Some(_) => {
                     fly(at, &path, &layers, 0, clock.speed_mps);
