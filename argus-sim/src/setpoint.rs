@@ -173,14 +173,22 @@ pub(crate) fn separate(
             && above
             && (sink.z < walkers_heads(now)
                 || !crate::path::clear(now, here.truncate(), here.truncate(), sink.z));
-        setpoints[k].position = match (place, motion[k]) {
-            (Some(p), _) => p,
-            (None, Some((now_at, _))) if holds => now_at,
-            (None, _) if above => sink,
-            _ => here + DVec3::Z * separation,
-        };
-        // Hold there: no feed-forward carrying it on into the others.
-        setpoints[k].velocity = DVec3::ZERO;
+        match (place, motion[k]) {
+            // Holding, it keeps the point where it began to, as the others it stops do: a
+            // setpoint at wherever its estimate says it is now follows the fleet's common
+            // error as that wanders, while theirs stay put, and carries it into them (d17
+            // into d7 at 426.1 s on the seed-7 plaza, 20 drones at σ 1 m in a 5 m/s wind).
+            (None, Some((now_at, _))) if holds => brake(&mut setpoints[k], k, now_at, &mut braked),
+            (place, _) => {
+                setpoints[k].position = match place {
+                    Some(p) => p,
+                    None if above => sink,
+                    None => here + DVec3::Z * separation,
+                };
+                // Hold there: no feed-forward carrying it on into the others.
+                setpoints[k].velocity = DVec3::ZERO;
+            }
+        }
         aside[k] = true;
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
@@ -562,5 +570,35 @@ mod tests {
         apart_in(&walker, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
         assert_eq!(setpoints[0].position, d0);
+    }
+
+    #[test]
+    fn a_drone_that_holds_keeps_the_point_where_it_began_to() {
+        // Cornered above the walkers, d1 holds and d0 stops for it. Then the fleet's common
+        // GNSS error wanders 0.6 m: every estimate moves by it while no drone moves. Each keeps
+        // the point where it began to hold, so all stay as far apart as they are; d1 holding
+        // at its estimate instead followed the error while d0 stayed, 0.6 m nearer to it.
+        let ((setpoints, mut motion), d0, d1) = (cornered(), D0, D1);
+        let walker = argus_core::file::parse_scenario(
+            r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
+                "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
+                             "height": 2.0}],
+                "tracks": [{"target": "p", "waypoints": [{"t": 10, "at": [0, 0]}]}]}"#,
+            "walker.json",
+            "walker",
+        )
+        .unwrap();
+        let mut held = [None; 6];
+        let mut first = setpoints;
+        separate(&mut first, &motion, &[true; 6], &walker, 0.0, &mut held);
+        assert_eq!((first[0].position, first[1].position), (d0, d1));
+        let drift = DVec3::new(-0.6, 0.0, 0.0);
+        for m in motion.iter_mut().flatten() {
+            m.0 += drift;
+        }
+        let mut later = setpoints;
+        separate(&mut later, &motion, &[true; 6], &walker, 0.0, &mut held);
+        assert_eq!((later[0].position, later[1].position), (d0, d1));
+        assert_eq!((held[0], held[1]), (Some(d0), Some(d1)));
     }
 }
