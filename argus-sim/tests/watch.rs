@@ -310,6 +310,17 @@ fn on_a_gnss_estimate_the_watch_keeps_its_vertical_error_clear_of_kiosks() {
 }
 
 #[test]
+fn on_a_gnss_estimate_in_wind_a_drone_that_holds_keeps_off_the_one_it_stops() {
+    // The walking plaza of seed 7, twenty drones on an estimate off by σ = 1 m in a 5 m/s
+    // wind with gusts: d17, with nowhere to give way to d7, held at wherever its estimate
+    // said it was, which followed the fleet's common error as it wandered while d7 held its
+    // point, and crept into d7 at 426.1 s. A drone that holds now keeps the point where it
+    // began to (`setpoint::tests` has the rule).
+    let collisions = walking_plaza_in(7, windy(1.0, [5.0, 0.0, 1.5]), 20, 430.0);
+    assert!(collisions.is_empty(), "{collisions:?}");
+}
+
+#[test]
 fn a_drone_set_aside_on_the_first_leg_of_its_way_keeps_off_the_buildings() {
     // The walking plaza of seed 2, twenty drones replanning every second: at 85.3 s d7 flew
     // into building4 when a drone set aside by the separation layer was put back onto its way
