@@ -141,6 +141,18 @@ impl Environment {
         3.0 * std::f64::consts::SQRT_2 * self.shares().0 * self.gnss_sigma_m
     }
 
+    /// [`Environment::relative_error_m`] vertically: how far two drones' altitude errors may
+    /// differ, m.
+    ///
+    /// ```
+    /// let e = argus_sim::Environment::gnss(0.5);
+    /// assert!((e.vertical_relative_error_m() - 3.0 * 2f64.sqrt() * 0.3 * 0.25).abs() < 1e-12);
+    /// assert_eq!(argus_sim::Environment::CALM.vertical_relative_error_m(), 0.0);
+    /// ```
+    pub fn vertical_relative_error_m(&self) -> f64 {
+        3.0 * std::f64::consts::SQRT_2 * self.shares().0 * self.gnss_vertical_sigma_m
+    }
+
     /// How far apart the take-off pads are, m: [`PAD_SPACING_M`], or wider where the
     /// estimates' [relative error](Self::relative_error_m) could put a drone landing on its pad
     /// within the [`KEEP_OUT_M`] (widened by that error) a flying drone keeps from a landed

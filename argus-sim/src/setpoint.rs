@@ -35,7 +35,9 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// other); else upwards, unless one it conflicts with is more than [`LEVEL_M`] above it
 /// (rising, it would fly into one coming down onto it): then downwards where that is clear
 /// of the scene and [`CLEARANCE_M`] above the tallest target that moves (a walker walks in
-/// under a drone that sank where the ground was clear), else it holds where it is. It is
+/// under a drone that sank where the ground was clear), else it holds the point where it
+/// began to (`held`, as a braking drone does: a setpoint at wherever its estimate says it is
+/// follows the fleet's common error as that wanders while the others' stay put). It is
 /// held there, while each drone of the lower index it conflicts with brakes if it closes on
 /// it faster than [`CLOSING_MPS`] (whatever it does, when it holds), unless it is stepping
 /// aside from a third itself; their tasks move the setpoints on once the conflict is over. The
@@ -44,17 +46,21 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
 /// lag their setpoints after a sharp turn.
 ///
-/// `margin_m` widens [`SEPARATION_M`] by how far the drones' position estimates may be off
-/// from each other (0 with a perfect estimate).
+/// `margin` widens [`SEPARATION_M`] and [`LEVEL_M`] by how far the drones' position estimates
+/// may be off from each other horizontally and vertically (0 with a perfect estimate): two
+/// drones whose altitude estimates differ by less than the vertical error are level as far as
+/// they can tell (at σ 0.5 m that is 0.32 m; drones at one watch altitude held each other
+/// off three at a time for the rest of the flight when each took the other for one above it).
 pub(crate) fn separate(
     setpoints: &mut [Setpoint],
     motion: &[Option<(DVec3, DVec3)>],
     flying: &[bool],
     now: &Scenario,
-    margin_m: f64,
+    margin: Margin,
     held: &mut [Option<DVec3>],
 ) {
-    let separation = SEPARATION_M + margin_m;
+    let separation = SEPARATION_M + margin.horizontal_m;
+    let level = LEVEL_M + margin.vertical_m;
     // A braking drone holds the point where it began to brake, not wherever it has got to:
     // in wind, a setpoint that follows the drone lets the gusts push it on into the other.
     let mut braked = vec![false; setpoints.len()];
@@ -104,7 +110,7 @@ pub(crate) fn separate(
             let dz = pj.z - pk.z;
             let closing = vk.z * dz.signum();
             let coming = (-vj.z * dz.signum()).max(0.0);
-            dz.abs() > LEVEL_M && cannot_stop(closing, coming, dz.abs())
+            dz.abs() > level && cannot_stop(closing, coming, dz.abs())
         };
         let brakes = (0..setpoints.len())
             .filter(|&j| j != k && flying[j])
@@ -164,10 +170,10 @@ pub(crate) fn separate(
         });
         // With no place beside it free, it rises; but not into one it gives way to that is
         // above it (which may be coming down onto it): then it sinks, where that is clear of
-        // the scene and above the walkers' heads, or else holds where it is.
+        // the scene and above the walkers' heads, or else holds the point where it began to.
         let above = conflicts
             .iter()
-            .any(|&j| positions[j].is_some_and(|there| there.z > here.z + LEVEL_M));
+            .any(|&j| positions[j].is_some_and(|there| there.z > here.z + level));
         let sink = here - DVec3::Z * separation;
         let holds = place.is_none()
             && above
@@ -213,7 +219,7 @@ pub(crate) fn separate(
     // separation is) from where the grounded one's estimate says it is. Both estimates share
     // the fleet's common error, so the comparison holds however far that has drifted since the
     // grounded one landed.
-    let keep_out = KEEP_OUT_M + margin_m;
+    let keep_out = KEEP_OUT_M + margin.horizontal_m;
     let near = |a: DVec3, b: DVec3| {
         a.truncate().distance(b.truncate()) < keep_out && (a.z - b.z).abs() < keep_out
     };
@@ -245,6 +251,16 @@ fn walkers_heads(now: &Scenario) -> f64 {
         .iter()
         .map(|track| now.targets[track.target].top() + CLEARANCE_M)
         .fold(0.0, f64::max)
+}
+
+/// How far two drones' position estimates may be off from each other, m: what
+/// [`separate`] widens its distances by.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Margin {
+    /// Horizontally: widens [`SEPARATION_M`] (and [`KEEP_OUT_M`]).
+    pub horizontal_m: f64,
+    /// Vertically: widens [`LEVEL_M`].
+    pub vertical_m: f64,
 }
 
 /// Two drones less than this apart in altitude are level, m: a drone giving way with no
@@ -289,7 +305,21 @@ pub(crate) fn approach(sp: &mut Setpoint, goal: DVec3, speed: f64, dt: f64) -> b
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Environment;
     use argus_core::{Camera, Scenario};
+
+    /// A walker 2 m tall who strolls from 4 m east of the origin to it over 10 s.
+    fn walker() -> Scenario {
+        argus_core::file::parse_scenario(
+            r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
+                "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
+                             "height": 2.0}],
+                "tracks": [{"target": "p", "waypoints": [{"t": 10, "at": [0, 0]}]}]}"#,
+            "walker.json",
+            "walker",
+        )
+        .unwrap()
+    }
 
     fn open_ground() -> Scenario {
         Scenario::new("open", Camera::new_deg(90.0, 10.0))
@@ -314,7 +344,14 @@ mod tests {
         motion: &[Option<(DVec3, DVec3)>; N],
         held: &mut [Option<DVec3>; N],
     ) {
-        separate(setpoints, motion, &[true; N], &open_ground(), 0.0, held);
+        separate(
+            setpoints,
+            motion,
+            &[true; N],
+            &open_ground(),
+            Margin::default(),
+            held,
+        );
     }
 
     /// [`apart`] in `scene` instead of on open ground.
@@ -323,7 +360,14 @@ mod tests {
         setpoints: &mut [Setpoint; N],
         motion: &[Option<(DVec3, DVec3)>; N],
     ) {
-        separate(setpoints, motion, &[true; N], scene, 0.0, &mut [None; N]);
+        separate(
+            setpoints,
+            motion,
+            &[true; N],
+            scene,
+            Margin::default(),
+            &mut [None; N],
+        );
     }
 
     #[test]
@@ -549,15 +593,7 @@ mod tests {
         // drones replanning every 5 s in a 6 m/s wind, σ 0.5 m, d14 sank to 1.6 m and a walker
         // walked into it at 211.0 s). It holds.
         let ((mut setpoints, motion), d0, d1) = (cornered(), D0, D1);
-        let walker = argus_core::file::parse_scenario(
-            r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
-                "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
-                             "height": 2.0}],
-                "tracks": [{"target": "p", "waypoints": [{"t": 10, "at": [0, 0]}]}]}"#,
-            "walker.json",
-            "walker",
-        )
-        .unwrap();
+        let walker = walker();
         let standing = Scenario {
             tracks: vec![],
             ..walker.clone()
@@ -573,31 +609,67 @@ mod tests {
     }
 
     #[test]
+    fn drones_level_within_their_estimates_vertical_error_are_level() {
+        // Cornered above the walkers, d1 has d0 hovering 0.35 m above it by their altitude
+        // estimates, which may be off from each other by 0.32 m (σ 0.5 m). Taking d0 for one
+        // above it, d1 holds; three drones on the seed-30 plaza (10 drones at σ 0.5 m in a
+        // 6 m/s wind) held each other so from before 100 s to the end of the run. Level as far
+        // as the estimates tell, d1 rises clear of d0.
+        let ((mut setpoints, mut motion), d1) = (cornered(), D1);
+        let d0 = d1 + DVec3::new(0.3, 0.0, 0.35);
+        setpoints[0].position = d0;
+        motion[0] = Some((d0, DVec3::ZERO));
+        let walker = walker();
+        let mut holding = setpoints;
+        apart_in(&walker, &mut holding, &motion);
+        assert_eq!(holding[1].position, d1);
+        let margin = Margin {
+            horizontal_m: 0.0,
+            vertical_m: Environment::gnss(0.5).vertical_relative_error_m(),
+        };
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 6],
+            &walker,
+            margin,
+            &mut [None; 6],
+        );
+        assert_eq!(setpoints[1].position, d1 + DVec3::Z * SEPARATION_M);
+    }
+
+    #[test]
     fn a_drone_that_holds_keeps_the_point_where_it_began_to() {
         // Cornered above the walkers, d1 holds and d0 stops for it. Then the fleet's common
         // GNSS error wanders 0.6 m: every estimate moves by it while no drone moves. Each keeps
         // the point where it began to hold, so all stay as far apart as they are; d1 holding
         // at its estimate instead followed the error while d0 stayed, 0.6 m nearer to it.
         let ((setpoints, mut motion), d0, d1) = (cornered(), D0, D1);
-        let walker = argus_core::file::parse_scenario(
-            r#"{"format": "argus-scenario/1", "camera": {"aov_deg": 90, "r_max": 10},
-                "targets": [{"id": "p", "a": [4, -0.25], "b": [4, 0.25], "facing": [-1, 0],
-                             "height": 2.0}],
-                "tracks": [{"target": "p", "waypoints": [{"t": 10, "at": [0, 0]}]}]}"#,
-            "walker.json",
-            "walker",
-        )
-        .unwrap();
+        let walker = walker();
         let mut held = [None; 6];
         let mut first = setpoints;
-        separate(&mut first, &motion, &[true; 6], &walker, 0.0, &mut held);
+        separate(
+            &mut first,
+            &motion,
+            &[true; 6],
+            &walker,
+            Margin::default(),
+            &mut held,
+        );
         assert_eq!((first[0].position, first[1].position), (d0, d1));
         let drift = DVec3::new(-0.6, 0.0, 0.0);
         for m in motion.iter_mut().flatten() {
             m.0 += drift;
         }
         let mut later = setpoints;
-        separate(&mut later, &motion, &[true; 6], &walker, 0.0, &mut held);
+        separate(
+            &mut later,
+            &motion,
+            &[true; 6],
+            &walker,
+            Margin::default(),
+            &mut held,
+        );
         assert_eq!((later[0].position, later[1].position), (d0, d1));
         assert_eq!((held[0], held[1]), (Some(d0), Some(d1)));
     }

@@ -15,7 +15,7 @@ use crate::options::SimOptions;
 use crate::predict::Observer;
 use crate::refine::{refine_all, REFINE_MARGIN, REFINE_S};
 use crate::report::{CoverageSample, Event, EventKind, Progress, SimReport};
-use crate::setpoint::{separate, KEEP_OUT_M};
+use crate::setpoint::{separate, Margin, KEEP_OUT_M};
 use crate::surveil::{Surveillance, LEAD_S};
 use crate::watch::Watch;
 use crate::world::World;
@@ -545,7 +545,10 @@ impl<'a> Run<'a> {
                 &motion,
                 &flying,
                 decided_on(&self.solid, &self.now),
-                o.environment.relative_error_m(),
+                Margin {
+                    horizontal_m: o.environment.relative_error_m(),
+                    vertical_m: o.environment.vertical_relative_error_m(),
+                },
                 &mut self.held,
             );
         }
