@@ -85,10 +85,13 @@ impl Checker<'_> {
                 let features = &c.scene().features;
                 (0..s.targets.len())
                     .filter(|&t| {
-                        let corners = features[t].corners();
-                        let centre = corners.iter().sum::<DVec3>() / corners.len() as f64;
-                        let d = centre - position;
-                        near(t) && d.dot(forward) >= cone * d.length() && c.check(&pose, t).is_ok()
+                        let in_cone = || {
+                            let corners = features[t].corners();
+                            let centre = corners.iter().sum::<DVec3>() / corners.len() as f64;
+                            let d = centre - position;
+                            d.dot(forward) >= cone * d.length()
+                        };
+                        near(t) && in_cone() && c.check(&pose, t).is_ok()
                     })
                     .collect()
             }
