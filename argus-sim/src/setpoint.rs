@@ -39,8 +39,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// began to (`held`, as a braking drone does: a setpoint at wherever its estimate says it is
 /// follows the fleet's common error as that wanders while the others' stay put). It is
 /// held there, while each drone of the lower index it conflicts with brakes if it closes on
-/// it faster than [`CLOSING_MPS`] (whatever it does, when it holds), unless it is stepping
-/// aside from a third itself; their tasks move the setpoints on once the conflict is over. The
+/// it faster than [`CLOSING_MPS`] (when it holds, whatever it does but move straight away
+/// from it, which its own setpoint may take it: stopped too, one climbing away from two
+/// cornered below it held them there for good), unless it is stepping aside from a third
+/// itself; their tasks move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
@@ -202,9 +204,14 @@ pub(crate) fn separate(
         // whatever they do (braking only while they close, one crept on into it). One already
         // stepping aside from a third keeps going there: its way passes none nearer than they
         // are.
+        // A drone whose own way takes it farther from the one that holds goes on (straight
+        // to its setpoint, a way that leaves it at first leaves it all along), or the two
+        // could hold each other to the end.
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                if holds || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
+                let leaves = (setpoints[j].position - pj).dot(pj - pk) > 0.0;
+                let closes = vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS;
+                if (holds && !leaves) || closes {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -672,5 +679,64 @@ mod tests {
         );
         assert_eq!((later[0].position, later[1].position), (d0, d1));
         assert_eq!((held[0], held[1]), (Some(d0), Some(d1)));
+    }
+
+    #[test]
+    fn drones_cornered_under_one_that_climbs_away_climb_after_it() {
+        // The end of a 300 s watch on the seed-47 plaza (30 drones at σ 1 m in a 5 m/s wind):
+        // each drone climbs straight up to its own cruise layer on the way home, d0 from
+        // 1.2 m above the other two. d1 and d2, 2 m apart beside and below d0, conflict with
+        // it (2.47 m at σ 1 m) and cannot step aside, rise into d0 or sink onto the walkers'
+        // heads, so they hold; holding, they stopped d0 too, whose climb takes it away from
+        // them, and all three hovered there until the run's time ran out. Flown here step by
+        // step on their estimates, each reaches its layer, no two ever nearer than
+        // SEPARATION_M both across and in altitude.
+        let walker = walker();
+        let margin = Margin {
+            horizontal_m: Environment::gnss(1.0).relative_error_m(),
+            vertical_m: Environment::gnss(1.0).vertical_relative_error_m(),
+        };
+        let start = [
+            DVec3::new(23.64, 5.95, 6.24),
+            DVec3::new(25.55, 5.17, 5.0),
+            DVec3::new(25.31, 7.18, 5.0),
+        ];
+        let goals = [16.0, 13.0, 10.0];
+        let mut setpoints = start.map(|p| Setpoint {
+            position: p,
+            velocity: DVec3::ZERO,
+            yaw: 0.0,
+        });
+        let mut motion = start.map(|p| Some((p, DVec3::ZERO)));
+        let mut held = [None; 3];
+        let dt = 0.05;
+        for _ in 0..2000 {
+            for (k, sp) in setpoints.iter_mut().enumerate() {
+                let goal = start[k].truncate().extend(goals[k]);
+                approach(sp, goal, 1.0, dt);
+            }
+            separate(
+                &mut setpoints,
+                &motion,
+                &[true; 3],
+                &walker,
+                margin,
+                &mut held,
+            );
+            for (m, sp) in motion.iter_mut().zip(&setpoints) {
+                let was = m.expect("flying").0;
+                *m = Some((sp.position, (sp.position - was) / dt));
+            }
+            for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+                let (pa, pb) = (motion[a].unwrap().0, motion[b].unwrap().0);
+                let apart = pa.truncate().distance(pb.truncate()) >= SEPARATION_M
+                    || (pa.z - pb.z).abs() >= SEPARATION_M;
+                assert!(apart, "d{a} at {pa}, d{b} at {pb}");
+            }
+        }
+        for k in 0..3 {
+            let at = motion[k].unwrap().0;
+            assert!((at.z - goals[k]).abs() < 1e-6, "d{k} at {at}");
+        }
     }
 }
