@@ -204,12 +204,17 @@ pub(crate) fn separate(
         // whatever they do (braking only while they close, one crept on into it). One already
         // stepping aside from a third keeps going there: its way passes none nearer than they
         // are.
-        // A drone whose own way takes it farther from the one that holds goes on (straight
-        // to its setpoint, a way that leaves it at first leaves it all along), or the two
-        // could hold each other to the end.
+        // A drone whose own way takes it no nearer the one that holds, across or in
+        // altitude, and farther one way or the other, goes on, or the two could hold each
+        // other to the end (straight to its setpoint, a way that does not close at first
+        // does not close at all). Both ways count: a drone bobbing up while it crept
+        // towards a held one across would otherwise be let go into it.
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                let leaves = (setpoints[j].position - pj).dot(pj - pk) > 0.0;
+                let (way, off) = (setpoints[j].position - pj, pj - pk);
+                let across = way.truncate().dot(off.truncate());
+                let up = way.z * off.z;
+                let leaves = across >= 0.0 && up >= 0.0 && across + up > 0.0;
                 let closes = vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS;
                 if (holds && !leaves) || closes {
                     brake(&mut setpoints[j], j, pj, &mut braked);
@@ -590,6 +595,29 @@ mod tests {
         apart_in(&kiosk, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
         assert_eq!(setpoints[0].position, d0);
+    }
+
+    #[test]
+    fn one_that_holds_stops_a_drone_unless_its_way_leaves_it_across_and_in_altitude() {
+        // d1 holds, cornered over a kiosk with d0 above it. d0, hovering, is let go straight
+        // up, away from d1; bobbing up while it edges 5 cm towards d1 across, it is stopped.
+        let ((mut setpoints, mut motion), d0, d1) = (cornered(), D0, D1);
+        motion[0] = Some((d0, DVec3::ZERO));
+        let mut kiosk = open_ground();
+        kiosk.obstacles.push(argus_core::Obstacle {
+            id: "kiosk".into(),
+            points: vec![glam::DVec2::new(-0.5, -0.5), glam::DVec2::new(0.5, 0.5)],
+            closed: false,
+            height: Some(4.0),
+        });
+        let up = d0 + DVec3::Z * 0.2;
+        setpoints[0].position = up;
+        let mut climbing = setpoints;
+        apart_in(&kiosk, &mut climbing, &motion);
+        assert_eq!((climbing[0].position, climbing[1].position), (up, d1));
+        setpoints[0].position = up - DVec3::X * 0.05;
+        apart_in(&kiosk, &mut setpoints, &motion);
+        assert_eq!((setpoints[0].position, setpoints[1].position), (d0, d1));
     }
 
     #[test]
