@@ -204,17 +204,20 @@ pub(crate) fn separate(
         // whatever they do (braking only while they close, one crept on into it). One already
         // stepping aside from a third keeps going there: its way passes none nearer than they
         // are.
-        // A drone whose own way takes it no nearer the one that holds, across or in
-        // altitude, and farther one way or the other, goes on, or the two could hold each
+        // A drone whose own way and motion take it no nearer the one that holds, across or
+        // in altitude, and farther one way or the other, goes on, or the two could hold each
         // other to the end (straight to its setpoint, a way that does not close at first
-        // does not close at all). Both ways count: a drone bobbing up while it crept
-        // towards a held one across would otherwise be let go into it.
+        // does not close at all). Both ways count, and the motion too: let go, a drone that
+        // bobbed up while it crept across, or whose setpoint lay away while the wind carried
+        // it on towards the other, began to hold again nearer each time.
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                let (way, off) = (setpoints[j].position - pj, pj - pk);
-                let across = way.truncate().dot(off.truncate());
-                let up = way.z * off.z;
-                let leaves = across >= 0.0 && up >= 0.0 && across + up > 0.0;
+                let off = pj - pk;
+                let opens = |d: DVec3| {
+                    let (across, up) = (d.truncate().dot(off.truncate()), d.z * off.z);
+                    across >= 0.0 && up >= 0.0 && across + up > 0.0
+                };
+                let leaves = opens(setpoints[j].position - pj) && (vj == DVec3::ZERO || opens(vj));
                 let closes = vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS;
                 if (holds && !leaves) || closes {
                     brake(&mut setpoints[j], j, pj, &mut braked);
