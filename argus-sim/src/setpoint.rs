@@ -714,7 +714,8 @@ mod tests {
 
     #[test]
     fn drones_cornered_under_one_that_climbs_away_climb_after_it() {
-        // The end of a 300 s watch on the seed-47 plaza (30 drones at σ 1 m in a 5 m/s wind):
+        // The end of a 300 s watch on the seed-47 plaza (30 drones at σ 1 m in a 5 m/s wind,
+        // the pairing's switch cost at 8 s in a trial):
         // each drone climbs straight up to its own cruise layer on the way home, d0 from
         // 1.2 m above the other two. d1 and d2, 2 m apart beside and below d0, conflict with
         // it (2.47 m at σ 1 m) and cannot step aside, rise into d0 or sink onto the walkers'
