@@ -39,10 +39,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// began to (`held`, as a braking drone does: a setpoint at wherever its estimate says it is
 /// follows the fleet's common error as that wanders while the others' stay put). It is
 /// held there, while each drone of the lower index it conflicts with brakes if it closes on
-/// it faster than [`CLOSING_MPS`] (when it holds, whatever it does but move straight away
-/// from it, which its own setpoint may take it: stopped too, one climbing away from two
-/// cornered below it held them there for good), unless it is stepping aside from a third
-/// itself; their tasks move the setpoints on once the conflict is over. The
+/// it faster than [`CLOSING_MPS`] (when it holds, whatever it does unless its way to its
+/// setpoint and its motion both open the gap, across and in altitude: stopped too, one
+/// climbing away from two cornered below it held them there for good), unless it is stepping
+/// aside from a third itself; their tasks move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
@@ -200,16 +200,15 @@ pub(crate) fn separate(
         aside[k] = true;
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
-        // targets at 4 m/s otherwise runs into it before it is aside), and while it holds,
-        // whatever they do (braking only while they close, one crept on into it). One already
-        // stepping aside from a third keeps going there: its way passes none nearer than they
-        // are.
-        // A drone whose own way and motion take it no nearer the one that holds, across or
-        // in altitude, and farther one way or the other, goes on, or the two could hold each
-        // other to the end (straight to its setpoint, a way that does not close at first
-        // does not close at all). Both ways count, and the motion too: let go, a drone that
-        // bobbed up while it crept across, or whose setpoint lay away while the wind carried
-        // it on towards the other, began to hold again nearer each time.
+        // targets at 4 m/s otherwise runs into it before it is aside), and while it holds
+        // (braking only while they close, one crept on into it), unless its way to its
+        // setpoint and its motion both open the gap, across and in altitude, and neither
+        // closes it: that one goes on, or the two could hold each other to the end (a
+        // straight way that does not close at first does not close at all). Both ways count,
+        // and the motion too: let go, a drone that bobbed up while it crept across, or whose
+        // setpoint lay away while the wind carried it on towards the other, began to hold
+        // again nearer each time. One already stepping aside from a third keeps going there:
+        // its way passes none nearer than they are.
         for &j in conflicts.iter().filter(|&&j| !aside[j]) {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
                 let off = pj - pk;
