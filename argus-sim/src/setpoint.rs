@@ -32,17 +32,18 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// whose way is [`crate::path::clear`] and passes no flying drone nearer than
 /// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
 /// conflicts with no other (a drone squeezed between two is not pushed from one into the
-/// other); else upwards, unless one it conflicts with is more than [`LEVEL_M`] above it
-/// (rising, it would fly into one coming down onto it): then downwards where that is clear
-/// of the scene and [`CLEARANCE_M`] above the tallest target that moves (a walker walks in
-/// under a drone that sank where the ground was clear), else it holds the point where it
-/// began to (`held`, as a braking drone does: a setpoint at wherever its estimate says it is
-/// follows the fleet's common error as that wanders while the others' stay put). It is
-/// held there, while each drone of the lower index it conflicts with brakes if it closes on
-/// it faster than [`CLOSING_MPS`] (when it holds, whatever it does unless its way to its
-/// setpoint and its motion both open the gap, across and in altitude: stopped too, one
-/// climbing away from two cornered below it held them there for good), unless it is stepping
-/// aside from a third itself; their tasks move the setpoints on once the conflict is over. The
+/// other); else upwards, unless one it conflicts with is above it at all (rising, it would
+/// fly into one coming down onto it, or into one a little above it): then downwards where
+/// that is clear of the scene and [`CLEARANCE_M`] above the tallest target that moves (a
+/// walker walks in under a drone that sank where the ground was clear), else it holds the
+/// point where it began to (`held`, as a braking drone does: a setpoint at wherever its
+/// estimate says it is follows the fleet's common error as that wanders while the others'
+/// stay put). It is held there, while each drone of the lower index it conflicts with brakes
+/// if it closes on it faster than [`CLOSING_MPS`], and when it holds, whatever it does —
+/// but one above it with no other flying drone over it (within [`SEPARATION_M`] across and
+/// twice that up) rises [`SEPARATION_M`] instead, straight up and away from it, so that the
+/// two cannot hold each other for good — unless it is stepping aside from a third itself;
+/// their tasks move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
@@ -51,8 +52,7 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// `margin` widens [`SEPARATION_M`] and [`LEVEL_M`] by how far the drones' position estimates
 /// may be off from each other horizontally and vertically (0 with a perfect estimate): two
 /// drones whose altitude estimates differ by less than the vertical error are level as far as
-/// they can tell (at σ 0.5 m that is 0.32 m; drones at one watch altitude held each other
-/// off three at a time for the rest of the flight when each took the other for one above it).
+/// they can tell (at σ 0.5 m that is 0.32 m).
 pub(crate) fn separate(
     setpoints: &mut [Setpoint],
     motion: &[Option<(DVec3, DVec3)>],
@@ -122,6 +122,21 @@ pub(crate) fn separate(
             brake(&mut setpoints[k], k, pk, &mut braked);
         }
     }
+    // Whether no other flying drone is above `j` at `at`, within SEPARATION_M across and
+    // twice that in altitude: j may rise there (the obstacles stand on the ground, so a
+    // straight climb from a clear place stays clear of them).
+    let count = setpoints.len();
+    let column_free = |j: usize, at: DVec3| {
+        (0..count)
+            .filter(|&i| i != j && flying[i])
+            .filter_map(|i| positions[i].zip(motion[i]).map(|(p, m)| [p, m.0]))
+            .flatten()
+            .all(|p| {
+                at.truncate().distance(p.truncate()) >= separation
+                    || p.z <= at.z
+                    || p.z > at.z + 2.0 * separation
+            })
+    };
     for k in 0..setpoints.len() {
         let Some(here) = positions[k].filter(|_| flying[k]) else {
             continue;
@@ -171,11 +186,12 @@ pub(crate) fn separate(
                 .find(|&p| free(p, j))
         });
         // With no place beside it free, it rises; but not into one it gives way to that is
-        // above it (which may be coming down onto it): then it sinks, where that is clear of
+        // above it at all (which may be coming down onto it; one within the estimates'
+        // vertical error above it and 0.9 m away across, d17 rose into d7 at 43.1 s on the
+        // seed-7 plaza, 20 drones at σ 1 m in wind): then it sinks, where that is clear of
         // the scene and above the walkers' heads, or else holds the point where it began to.
-        let above = conflicts
-            .iter()
-            .any(|&j| positions[j].is_some_and(|there| there.z > here.z + level));
+        let is_above = |j: usize| positions[j].is_some_and(|there| there.z > here.z);
+        let above = conflicts.iter().any(|&j| is_above(j));
         let sink = here - DVec3::Z * separation;
         let holds = place.is_none()
             && above
@@ -201,24 +217,20 @@ pub(crate) fn separate(
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
         // targets at 4 m/s otherwise runs into it before it is aside), and while it holds
-        // (braking only while they close, one crept on into it), unless its way to its
-        // setpoint and its motion both open the gap, across and in altitude, and neither
-        // closes it: that one goes on, or the two could hold each other to the end (a
-        // straight way that does not close at first does not close at all). Both ways count,
-        // and the motion too: let go, a drone that bobbed up while it crept across, or whose
-        // setpoint lay away while the wind carried it on towards the other, began to hold
-        // again nearer each time. One already stepping aside from a third keeps going there:
-        // its way passes none nearer than they are.
-        for &j in conflicts.iter().filter(|&&j| !aside[j]) {
+        // (braking only while they close, one crept on into it). A holding drone waits for
+        // the ones above it: each of those whose column is free rises clear instead (stopped,
+        // one climbing away from two cornered below it held them there until the run's time
+        // ran out; let go on its own way wherever that opened the gap, drones the wind carried
+        // on began to hold nearer each time and touched). One already stepping aside from a
+        // third keeps going there: its way passes none nearer than they are.
+        let others: Vec<usize> = conflicts.iter().copied().filter(|&j| !aside[j]).collect();
+        for j in others {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                let off = pj - pk;
-                let opens = |d: DVec3| {
-                    let (across, up) = (d.truncate().dot(off.truncate()), d.z * off.z);
-                    across >= 0.0 && up >= 0.0 && across + up > 0.0
-                };
-                let leaves = opens(setpoints[j].position - pj) && (vj == DVec3::ZERO || opens(vj));
-                let closes = vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS;
-                if (holds && !leaves) || closes {
+                if holds && is_above(j) && column_free(j, pj) {
+                    setpoints[j].position = pj + DVec3::Z * separation;
+                    setpoints[j].velocity = DVec3::ZERO;
+                    aside[j] = true;
+                } else if holds || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -277,10 +289,9 @@ pub(crate) struct Margin {
     pub vertical_m: f64,
 }
 
-/// Two drones less than this apart in altitude are level, m: a drone giving way with no
-/// place beside it free rises unless one it gives way to is more than this above it (level
-/// with it, it rises clear of it), and a drone climbing or coming down brakes only for one
-/// more than this above or below it.
+/// Two drones less than this apart in altitude are level, m: a drone climbing or coming down
+/// brakes only for one more than this above or below it (moving up or down does not close on
+/// one level with it).
 pub const LEVEL_M: f64 = 0.3;
 
 /// How far a drone closing at `closing_mps` goes before it stops, m: a quarter second to
@@ -585,8 +596,8 @@ mod tests {
         apart(&mut sinking, &motion);
         assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
         assert_eq!(sinking[1].velocity, DVec3::ZERO);
-        // With a kiosk below, as high as d1, it holds where it is, and d0, though slower than
-        // CLOSING_MPS, stops for it.
+        // With a kiosk below, as high as d1, it holds where it is, and d0, above it, rises
+        // clear of it.
         let mut kiosk = open_ground();
         kiosk.obstacles.push(argus_core::Obstacle {
             id: "kiosk".into(),
@@ -596,15 +607,14 @@ mod tests {
         });
         apart_in(&kiosk, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
-        assert_eq!(setpoints[0].position, d0);
+        assert_eq!(setpoints[0].position, d0 + DVec3::Z * SEPARATION_M);
     }
 
     #[test]
-    fn one_that_holds_stops_a_drone_unless_its_way_leaves_it_across_and_in_altitude() {
-        // d1 holds, cornered over a kiosk with d0 above it. d0, hovering, is let go straight
-        // up, away from d1; bobbing up while it edges 5 cm towards d1 across, it is stopped.
-        let ((mut setpoints, mut motion), d0, d1) = (cornered(), D0, D1);
-        motion[0] = Some((d0, DVec3::ZERO));
+    fn one_that_holds_lifts_a_drone_above_it_unless_another_is_over_that() {
+        // d1 holds, cornered over a kiosk with d0 hovering above it: d0 rises clear of it,
+        // straight up. With d6 1 m above d0, d0 stops where it is instead.
+        let ((setpoints, motion), d0, d1) = (cornered(), D0, D1);
         let mut kiosk = open_ground();
         kiosk.obstacles.push(argus_core::Obstacle {
             id: "kiosk".into(),
@@ -612,14 +622,36 @@ mod tests {
             closed: false,
             height: Some(4.0),
         });
-        let up = d0 + DVec3::Z * 0.2;
-        setpoints[0].position = up;
-        let mut climbing = setpoints;
-        apart_in(&kiosk, &mut climbing, &motion);
-        assert_eq!((climbing[0].position, climbing[1].position), (up, d1));
-        setpoints[0].position = up - DVec3::X * 0.05;
-        apart_in(&kiosk, &mut setpoints, &motion);
-        assert_eq!((setpoints[0].position, setpoints[1].position), (d0, d1));
+        let mut s6 = [setpoints[0]; 7];
+        s6[..6].copy_from_slice(&setpoints);
+        let mut m6 = [None; 7];
+        m6[..6].copy_from_slice(&motion);
+        m6[0] = Some((d0, DVec3::ZERO));
+        let mut lifted = s6;
+        separate(
+            &mut lifted,
+            &m6,
+            &[true, true, true, true, true, true, false],
+            &kiosk,
+            Margin::default(),
+            &mut [None; 7],
+        );
+        assert_eq!(
+            (lifted[0].position, lifted[1].position),
+            (d0 + DVec3::Z * SEPARATION_M, d1)
+        );
+        let over = d0 + DVec3::Z;
+        s6[6].position = over;
+        m6[6] = Some((over, DVec3::ZERO));
+        separate(
+            &mut s6,
+            &m6,
+            &[true; 7],
+            &kiosk,
+            Margin::default(),
+            &mut [None; 7],
+        );
+        assert_eq!((s6[0].position, s6[1].position), (d0, d1));
     }
 
     #[test]
@@ -639,56 +671,59 @@ mod tests {
         let mut sinking = setpoints;
         apart_in(&standing, &mut sinking, &motion);
         assert_eq!(sinking[1].position, d1 - DVec3::Z * SEPARATION_M);
-        // Walking, it may come: d1 holds, and d0 stops for it.
+        // Walking, it may come: d1 holds, and d0 rises clear of it.
         apart_in(&walker, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
-        assert_eq!(setpoints[0].position, d0);
+        assert_eq!(setpoints[0].position, d0 + DVec3::Z * SEPARATION_M);
     }
 
     #[test]
-    fn drones_level_within_their_estimates_vertical_error_are_level() {
+    fn a_drone_held_under_one_a_little_above_it_does_not_rise_into_it_the_other_rises() {
         // Cornered above the walkers, d1 has d0 hovering 0.35 m above it by their altitude
-        // estimates, which may be off from each other by 0.32 m (σ 0.5 m). Taking d0 for one
-        // above it, d1 holds; three drones on the seed-30 plaza (10 drones at σ 0.5 m in a
-        // 6 m/s wind) held each other so from before 100 s to the end of the run. Level as far
-        // as the estimates tell, d1 rises clear of d0.
-        let ((mut setpoints, mut motion), d1) = (cornered(), D1);
+        // estimates, which may be off from each other by 0.32 m (σ 0.5 m). Rising, d1 could
+        // fly into d0 (taking two so near for level, d17 rose into d7 at 43.1 s on the seed-7
+        // plaza, 20 drones at σ 1 m in wind); holding, with d0 stopped for it, the two could
+        // wait for good (three drones on the seed-30 plaza, 10 drones at σ 0.5 m in a 6 m/s
+        // wind, held each other so from before 100 s to the end of the run). d1 holds and
+        // d0 rises clear of it, whatever the estimates' error.
+        let ((setpoints, mut motion), d1) = (cornered(), D1);
         let d0 = d1 + DVec3::new(0.3, 0.0, 0.35);
-        setpoints[0].position = d0;
         motion[0] = Some((d0, DVec3::ZERO));
         let walker = walker();
-        let mut holding = setpoints;
-        apart_in(&walker, &mut holding, &motion);
-        assert_eq!(holding[1].position, d1);
-        let margin = Margin {
-            horizontal_m: 0.0,
-            vertical_m: Environment::gnss(0.5).vertical_relative_error_m(),
-        };
-        separate(
-            &mut setpoints,
-            &motion,
-            &[true; 6],
-            &walker,
-            margin,
-            &mut [None; 6],
-        );
-        assert_eq!(setpoints[1].position, d1 + DVec3::Z * SEPARATION_M);
+        for vertical_m in [0.0, Environment::gnss(0.5).vertical_relative_error_m()] {
+            let mut s = setpoints;
+            s[0].position = d0;
+            let margin = Margin {
+                horizontal_m: 0.0,
+                vertical_m,
+            };
+            separate(&mut s, &motion, &[true; 6], &walker, margin, &mut [None; 6]);
+            assert_eq!(s[1].position, d1);
+            assert_eq!(s[0].position, d0 + DVec3::Z * SEPARATION_M);
+        }
     }
 
     #[test]
     fn a_drone_that_holds_keeps_the_point_where_it_began_to() {
-        // Cornered above the walkers, d1 holds and d0 stops for it. Then the fleet's common
-        // GNSS error wanders 0.6 m: every estimate moves by it while no drone moves. Each keeps
-        // the point where it began to hold, so all stay as far apart as they are; d1 holding
-        // at its estimate instead followed the error while d0 stayed, 0.6 m nearer to it.
-        let ((setpoints, mut motion), d0, d1) = (cornered(), D0, D1);
+        // Cornered above the walkers, d1 holds and d0 stops for it (d6 hovers over d0, so
+        // that it cannot rise clear). Then the fleet's common GNSS error wanders 0.6 m: every
+        // estimate moves by it while no drone moves. Each keeps the point where it began to
+        // hold, so all stay as far apart as they are; d1 holding at its estimate instead
+        // followed the error while d0 stayed, 0.6 m nearer to it.
+        let ((six, motion6), d0, d1) = (cornered(), D0, D1);
+        let over = d0 + DVec3::Z;
+        let mut setpoints = [six[0]; 7];
+        setpoints[..6].copy_from_slice(&six);
+        setpoints[6].position = over;
+        let mut motion = [Some((over, DVec3::ZERO)); 7];
+        motion[..6].copy_from_slice(&motion6);
         let walker = walker();
-        let mut held = [None; 6];
+        let mut held = [None; 7];
         let mut first = setpoints;
         separate(
             &mut first,
             &motion,
-            &[true; 6],
+            &[true; 7],
             &walker,
             Margin::default(),
             &mut held,
@@ -702,7 +737,7 @@ mod tests {
         separate(
             &mut later,
             &motion,
-            &[true; 6],
+            &[true; 7],
             &walker,
             Margin::default(),
             &mut held,
