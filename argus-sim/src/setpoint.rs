@@ -40,9 +40,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// estimate says it is follows the fleet's common error as that wanders while the others'
 /// stay put). It is held there, while each drone of the lower index it conflicts with brakes
 /// if it closes on it faster than [`CLOSING_MPS`], and when it holds, whatever it does —
-/// but one above it with no other flying drone over it (within [`SEPARATION_M`] across and
-/// twice that up) rises [`SEPARATION_M`] instead, straight up and away from it, so that the
-/// two cannot hold each other for good — unless it is stepping aside from a third itself;
+/// but one above it and near it (its position, not only its setpoint) with no other flying
+/// drone over it (within [`SEPARATION_M`] across and twice that up) rises [`SEPARATION_M`]
+/// instead, straight up and away from it, so that the two cannot hold each other for good —
+/// unless it is stepping aside from a third itself;
 /// their tasks move the setpoints on once the conflict is over. The
 /// routes' cruise layers keep their transits apart already; this catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
@@ -218,7 +219,10 @@ pub(crate) fn separate(
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
         // targets at 4 m/s otherwise runs into it before it is aside), and while it holds
         // (braking only while they close, one crept on into it). A holding drone waits for
-        // the ones above it: each of those whose column is free rises clear instead (stopped,
+        // the ones above it: each of those whose column is free and that is itself near it,
+        // not only its setpoint, rises clear instead (lifted for its setpoint alone, which
+        // its transit put back onto its way beside it each step, d24 climbed to 1 050 m on
+        // the seed-48 plaza; stopped,
         // one climbing away from two cornered below it held them there until the run's time
         // ran out; let go on its own way wherever that opened the gap, drones the wind carried
         // on began to hold nearer each time and touched). One already stepping aside from a
@@ -226,7 +230,8 @@ pub(crate) fn separate(
         let others: Vec<usize> = conflicts.iter().copied().filter(|&j| !aside[j]).collect();
         for j in others {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
-                if holds && is_above(j) && column_free(j, pj) {
+                let near = positions[j].is_some_and(|there| close(here, there));
+                if holds && near && is_above(j) && column_free(j, pj) {
                     setpoints[j].position = pj + DVec3::Z * separation;
                     setpoints[j].velocity = DVec3::ZERO;
                     aside[j] = true;
@@ -640,6 +645,22 @@ mod tests {
             (lifted[0].position, lifted[1].position),
             (d0 + DVec3::Z * SEPARATION_M, d1)
         );
+        // High above d1 with its setpoint put back beside d1 (as a transit does, onto its
+        // way), d0 is not lifted on and on: it stops where it is.
+        let high = d0 + DVec3::Z * 5.0;
+        let mut back = lifted;
+        back[0].position = d0;
+        let mut m_high = m6;
+        m_high[0] = Some((high, DVec3::ZERO));
+        separate(
+            &mut back,
+            &m_high,
+            &[true, true, true, true, true, true, false],
+            &kiosk,
+            Margin::default(),
+            &mut [None; 7],
+        );
+        assert_eq!((back[0].position, back[1].position), (high, d1));
         let over = d0 + DVec3::Z;
         s6[6].position = over;
         m6[6] = Some((over, DVec3::ZERO));
