@@ -355,6 +355,18 @@ mod tests {
         Scenario::new("open", Camera::new_deg(90.0, 10.0))
     }
 
+    /// Open ground with a kiosk under [`D1`], as high as it.
+    fn kiosk() -> Scenario {
+        let mut kiosk = open_ground();
+        kiosk.obstacles.push(argus_core::Obstacle {
+            id: "kiosk".into(),
+            points: vec![glam::DVec2::new(-0.5, -0.5), glam::DVec2::new(0.5, 0.5)],
+            closed: false,
+            height: Some(4.0),
+        });
+        kiosk
+    }
+
     fn at(x: f64, v: f64) -> Setpoint {
         Setpoint {
             position: DVec3::new(x, 0.0, 4.0),
@@ -603,13 +615,7 @@ mod tests {
         assert_eq!(sinking[1].velocity, DVec3::ZERO);
         // With a kiosk below, as high as d1, it holds where it is, and d0, above it, rises
         // clear of it.
-        let mut kiosk = open_ground();
-        kiosk.obstacles.push(argus_core::Obstacle {
-            id: "kiosk".into(),
-            points: vec![glam::DVec2::new(-0.5, -0.5), glam::DVec2::new(0.5, 0.5)],
-            closed: false,
-            height: Some(4.0),
-        });
+        let kiosk = kiosk();
         apart_in(&kiosk, &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, d1);
         assert_eq!(setpoints[0].position, d0 + DVec3::Z * SEPARATION_M);
@@ -620,13 +626,7 @@ mod tests {
         // d1 holds, cornered over a kiosk with d0 hovering above it: d0 rises clear of it,
         // straight up. With d6 1 m above d0, d0 stops where it is instead.
         let ((setpoints, motion), d0, d1) = (cornered(), D0, D1);
-        let mut kiosk = open_ground();
-        kiosk.obstacles.push(argus_core::Obstacle {
-            id: "kiosk".into(),
-            points: vec![glam::DVec2::new(-0.5, -0.5), glam::DVec2::new(0.5, 0.5)],
-            closed: false,
-            height: Some(4.0),
-        });
+        let kiosk = kiosk();
         let mut s6 = [setpoints[0]; 7];
         s6[..6].copy_from_slice(&setpoints);
         let mut m6 = [None; 7];
