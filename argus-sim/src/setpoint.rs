@@ -43,9 +43,9 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// but one above it and near it (its position, not only its setpoint) with no other flying
 /// drone over it (within [`SEPARATION_M`] across and twice that up) rises [`SEPARATION_M`]
 /// instead, straight up and away from it, so that the two cannot hold each other for good —
-/// unless it is stepping aside from a third itself;
-/// their tasks move the setpoints on once the conflict is over. The
-/// routes' cruise layers keep their transits apart already; this catches what they do not:
+/// unless it is stepping aside from a third itself; their tasks move the setpoints on once
+/// the conflict is over. The routes' cruise layers keep their transits apart already; this
+/// catches what they do not:
 /// watching drones, which move at the watch altitude, slides and tracking at a shared
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
 /// lag their setpoints after a sharp turn.
@@ -218,15 +218,12 @@ pub(crate) fn separate(
         // The others keep their way but do not press on into the one giving way: each brakes
         // where it is while it closes on it faster than CLOSING_MPS (a drone tracking its
         // targets at 4 m/s otherwise runs into it before it is aside), and while it holds
-        // (braking only while they close, one crept on into it). A holding drone waits for
-        // the ones above it: each of those whose column is free and that is itself near it,
-        // not only its setpoint, rises clear instead (lifted for its setpoint alone, which
-        // its transit put back onto its way beside it each step, d24 climbed to 1 050 m on
-        // the seed-48 plaza; stopped,
-        // one climbing away from two cornered below it held them there until the run's time
-        // ran out; let go on its own way wherever that opened the gap, drones the wind carried
-        // on began to hold nearer each time and touched). One already stepping aside from a
-        // third keeps going there: its way passes none nearer than they are.
+        // (braking only while they close, one crept on into it). Of those above a holding
+        // drone, each whose column is free and whose position, not only its setpoint, is near
+        // it rises clear instead: stopped, they could hold each other for good, and one
+        // lifted for a setpoint its transit puts back beside the holder each step would climb
+        // on and on. One already stepping aside from a third keeps going there: its way
+        // passes none nearer than they are.
         let others: Vec<usize> = conflicts.iter().copied().filter(|&j| !aside[j]).collect();
         for j in others {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
@@ -604,6 +601,17 @@ mod tests {
         (setpoints, motion)
     }
 
+    /// [`cornered`] with a seventh drone hovering at `at`.
+    fn cornered_and(at: DVec3) -> ([Setpoint; 7], [Option<(DVec3, DVec3)>; 7]) {
+        let (six, motion6) = cornered();
+        let mut setpoints = [six[0]; 7];
+        setpoints[..6].copy_from_slice(&six);
+        setpoints[6].position = at;
+        let mut motion = [Some((at, DVec3::ZERO)); 7];
+        motion[..6].copy_from_slice(&motion6);
+        (setpoints, motion)
+    }
+
     #[test]
     fn a_drone_with_nowhere_to_step_aside_does_not_rise_into_one_coming_down_onto_it() {
         // Cornered, rising, d1 would fly into d0 (on the seed-17 plaza, 20 drones in a 6 m/s
@@ -624,19 +632,19 @@ mod tests {
     #[test]
     fn one_that_holds_lifts_a_drone_above_it_unless_another_is_over_that() {
         // d1 holds, cornered over a kiosk with d0 hovering above it: d0 rises clear of it,
-        // straight up. With d6 1 m above d0, d0 stops where it is instead.
-        let ((setpoints, motion), d0, d1) = (cornered(), D0, D1);
-        let kiosk = kiosk();
-        let mut s6 = [setpoints[0]; 7];
-        s6[..6].copy_from_slice(&setpoints);
-        let mut m6 = [None; 7];
-        m6[..6].copy_from_slice(&motion);
+        // straight up (d6, 1 m above d0, not there yet). With d6 there, d0 stops where it is
+        // instead.
+        let (d0, d1) = (D0, D1);
+        let ((mut s6, mut m6), kiosk) = (cornered_and(d0 + DVec3::Z), kiosk());
         m6[0] = Some((d0, DVec3::ZERO));
+        let over = m6[6].take();
+        let mut not_there = [true; 7];
+        not_there[6] = false;
         let mut lifted = s6;
         separate(
             &mut lifted,
             &m6,
-            &[true, true, true, true, true, true, false],
+            &not_there,
             &kiosk,
             Margin::default(),
             &mut [None; 7],
@@ -655,15 +663,13 @@ mod tests {
         separate(
             &mut back,
             &m_high,
-            &[true, true, true, true, true, true, false],
+            &not_there,
             &kiosk,
             Margin::default(),
             &mut [None; 7],
         );
         assert_eq!((back[0].position, back[1].position), (high, d1));
-        let over = d0 + DVec3::Z;
-        s6[6].position = over;
-        m6[6] = Some((over, DVec3::ZERO));
+        m6[6] = over;
         separate(
             &mut s6,
             &m6,
@@ -731,13 +737,8 @@ mod tests {
         // estimate moves by it while no drone moves. Each keeps the point where it began to
         // hold, so all stay as far apart as they are; d1 holding at its estimate instead
         // followed the error while d0 stayed, 0.6 m nearer to it.
-        let ((six, motion6), d0, d1) = (cornered(), D0, D1);
-        let over = d0 + DVec3::Z;
-        let mut setpoints = [six[0]; 7];
-        setpoints[..6].copy_from_slice(&six);
-        setpoints[6].position = over;
-        let mut motion = [Some((over, DVec3::ZERO)); 7];
-        motion[..6].copy_from_slice(&motion6);
+        let (d0, d1) = (D0, D1);
+        let (setpoints, mut motion) = cornered_and(d0 + DVec3::Z);
         let walker = walker();
         let mut held = [None; 7];
         let mut first = setpoints;
@@ -770,14 +771,13 @@ mod tests {
     #[test]
     fn drones_cornered_under_one_that_climbs_away_climb_after_it() {
         // The end of a 300 s watch on the seed-47 plaza (30 drones at σ 1 m in a 5 m/s wind,
-        // the pairing's switch cost at 8 s in a trial):
-        // each drone climbs straight up to its own cruise layer on the way home, d0 from
-        // 1.2 m above the other two. d1 and d2, 2 m apart beside and below d0, conflict with
-        // it (2.47 m at σ 1 m) and cannot step aside, rise into d0 or sink onto the walkers'
-        // heads, so they hold; holding, they stopped d0 too, whose climb takes it away from
-        // them, and all three hovered there until the run's time ran out. Flown here step by
-        // step on their estimates, each reaches its layer, no two ever nearer than
-        // SEPARATION_M both across and in altitude.
+        // the pairing's switch cost at 8 s in a trial): each drone climbs straight up to its
+        // own cruise layer on the way home, d0 from 1.2 m above the other two. d1 and d2, 2 m
+        // apart beside and below d0, conflict with it (2.47 m at σ 1 m) and cannot step aside,
+        // rise into d0 or sink onto the walkers' heads, so they hold; holding, they stopped d0
+        // too, whose climb takes it away from them, and all three hovered there until the
+        // run's time ran out. Flown here step by step on their estimates, each reaches its
+        // layer, no two ever nearer than SEPARATION_M both across and in altitude.
         let walker = walker();
         let margin = Margin {
             horizontal_m: Environment::gnss(1.0).relative_error_m(),
