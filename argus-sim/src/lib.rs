@@ -45,10 +45,11 @@
 //! plan.routes = route(&scenario, &plan, &fleet, 1).unwrap().routes;
 //! let options = SimOptions::for_fleet(&fleet, Environment::of(&fleet));
 //! let report = simulate(&scenario, &plan, &options).unwrap();
-//! assert!(report.completed && report.collisions.is_empty());
+//! assert!(report.completed && report.safe());
 //! assert_eq!(report.captures.len(), 1); // the shot, checked from the pose the drone had
 //! ```
 
+pub mod airspace;
 pub mod approach;
 pub mod bound;
 pub mod checker;

@@ -26,11 +26,13 @@ pub enum EventKind {
     Replan,
     /// A target's watch passes from one drone to another.
     Handover,
+    /// A drone leaves the run's airspace ([`crate::airspace::Airspace`]).
+    Fence,
 }
 
 impl EventKind {
     /// The kind's name in logs: `takeoff`, `arrive`, `capture`, `land`, `collision`,
-    /// `failure`, `reroute`, `replan`, `handover`.
+    /// `failure`, `reroute`, `replan`, `handover`, `fence`.
     ///
     /// ```
     /// assert_eq!(argus_sim::EventKind::Takeoff.name(), "takeoff");
@@ -47,7 +49,20 @@ impl EventKind {
             EventKind::Reroute => "reroute",
             EventKind::Replan => "replan",
             EventKind::Handover => "handover",
+            EventKind::Fence => "fence",
         }
+    }
+
+    /// Whether an event of this kind is a defect of the run: a collision or a breach of the
+    /// airspace.
+    ///
+    /// ```
+    /// use argus_sim::EventKind;
+    /// assert!(EventKind::Fence.is_defect() && EventKind::Collision.is_defect());
+    /// assert!(!EventKind::Handover.is_defect());
+    /// ```
+    pub fn is_defect(self) -> bool {
+        matches!(self, EventKind::Collision | EventKind::Fence)
     }
 }
 
@@ -158,6 +173,8 @@ pub struct SimReport {
     pub energy_j: Vec<f64>,
     /// Collisions (drone index, what it hit).
     pub collisions: Vec<(usize, String)>,
+    /// Drones that left the airspace (drone index, simulated time, s), once per excursion.
+    pub breaches: Vec<(usize, f64)>,
     /// Simulated time at the end, s.
     pub duration_s: f64,
     /// Whether every drone landed before the time ran out.
@@ -199,6 +216,18 @@ impl SortieFlown {
 }
 
 impl SimReport {
+    /// Whether no drone touched anything and none left the airspace.
+    ///
+    /// ```
+    /// let mut r = argus_sim::SimReport::default();
+    /// assert!(r.safe());
+    /// r.breaches.push((0, 12.5));
+    /// assert!(!r.safe());
+    /// ```
+    pub fn safe(&self) -> bool {
+        self.collisions.is_empty() && self.breaches.is_empty()
+    }
+
     /// The sorties drone `k` flew, in order.
     pub fn sorties_of(&self, k: usize) -> impl Iterator<Item = &SortieFlown> {
         self.sorties.iter().filter(move |s| s.drone == k)

@@ -3,6 +3,7 @@
 //! targets), captures and what is covered now checked with the coverage predicate from the
 //! actual simulated pose.
 
+use crate::airspace::Airspace;
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
 use crate::disturbance::DisturbanceObserver;
@@ -81,7 +82,7 @@ pub fn simulate_with_progress(
 /// let o = argus_sim::SimOptions { altitude: 1.0, speed_mps: 2.0, ..Default::default() };
 /// let r = argus_sim::surveil(&s, 1, &o, &watching, |_| {})?;
 /// assert_eq!(r.replans.len(), 5); // at 0, 3, 6, 9 and 12 s
-/// assert!(r.completed && r.collisions.is_empty());
+/// assert!(r.completed && r.safe());
 /// assert!(r.coverage_fraction(9.0, 15.0).unwrap() > 0.9);
 /// # Ok(()) }
 /// ```
@@ -121,7 +122,11 @@ fn run(
 ) -> Result<SimReport, MissionError> {
     o.pads()
         .check(scenario, tasks.len(), o.environment.clearance_m())?;
-    let mut run = Run::new(scenario, tasks, o);
+    let plan = match &mode {
+        Mode::Routes(plan) => Some(*plan),
+        Mode::Watch { .. } => None,
+    };
+    let mut run = Run::new(scenario, tasks, plan, o);
     let steps = (o.duration_s * o.rate_hz).ceil() as u64;
     let sample_every = (o.rate_hz / o.sample_hz).round().max(1.0) as u64;
     let cover_every = (o.rate_hz / o.coverage_hz).round().max(1.0) as u64;
@@ -151,6 +156,7 @@ fn run(
         };
         let (states, truth) = run.advance_all(t, plan);
         let airborne = run.fly(step % sample_every == 0, t, &states, &truth);
+        run.log_breaches(t, &truth);
         if step % cover_every == 0 {
             run.cover(t, &airborne);
         }
@@ -215,6 +221,9 @@ struct Run<'a> {
     held: Vec<Option<DVec3>>,
     /// What each drone has touched already (a contact is logged once).
     touching: BTreeSet<(usize, String)>,
+    /// The box the drones must stay in, and which are outside it now.
+    airspace: Airspace,
+    outside: Vec<bool>,
     /// Watching: what the fleet has seen of the targets' motion.
     observer: Observer,
     /// Watching: when the tracking drones next search for better poses ([`crate::refine`]), s.
@@ -227,9 +236,15 @@ struct Run<'a> {
 }
 
 impl<'a> Run<'a> {
-    fn new(scenario: &'a Scenario, tasks: Vec<Vec<Task>>, o: &'a SimOptions) -> Self {
+    fn new(
+        scenario: &'a Scenario,
+        tasks: Vec<Vec<Task>>,
+        plan: Option<&Plan>,
+        o: &'a SimOptions,
+    ) -> Self {
         let n = tasks.len();
         let on_pad = |k: usize| o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
+        let pads: Vec<DVec3> = (0..n).map(|k| o.pads().of(k)).collect();
         Run {
             scenario,
             o,
@@ -257,6 +272,8 @@ impl<'a> Run<'a> {
             disturbance: vec![DisturbanceObserver::default(); n],
             held: vec![None; n],
             touching: BTreeSet::new(),
+            airspace: Airspace::of(scenario, plan, &pads, o.altitude, n, &o.environment),
+            outside: vec![false; n],
             observer: Observer::default(),
             next_refine: 0.0,
             looks: vec![None; n],
@@ -663,6 +680,32 @@ impl<'a> Run<'a> {
                     ),
                 });
             }
+        }
+    }
+
+    /// Log every drone that has just left the airspace (by where it really is).
+    fn log_breaches(&mut self, t: f64, truth: &[Option<Truth>]) {
+        for (k, actual) in truth.iter().enumerate() {
+            let Some(p) = actual.map(|a| a.position) else {
+                continue;
+            };
+            let out = !self.airspace.contains(p);
+            if out && !self.outside[k] {
+                self.report.breaches.push((k, t));
+                self.report.events.push(Event {
+                    t,
+                    drone: Some(k),
+                    kind: EventKind::Fence,
+                    text: format!(
+                        "d{} left the airspace at ({:.1}, {:.1}, {:.1})",
+                        k + 1,
+                        p.x,
+                        p.y,
+                        p.z
+                    ),
+                });
+            }
+            self.outside[k] = out;
         }
     }
 

@@ -51,7 +51,7 @@ fn three_drones_fly_the_plaza_plan() {
     let r = simulate(&small, &plan, &o).unwrap();
     let wall = t0.elapsed().as_secs_f64();
     assert!(r.completed, "all landed within {} s", r.duration_s);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?} {:?}", r.collisions, r.breaches);
     assert_eq!(r.captures.len(), plan.cameras.len());
     for c in &r.captures {
         for t in &c.planned {
@@ -109,7 +109,7 @@ fn two_drones_at_one_spot_collide() {
         },
     )
     .unwrap();
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?} {:?}", r.collisions, r.breaches);
     assert!(r.completed);
     assert_eq!(r.viewpoints_visited().len(), 2);
 }
@@ -151,7 +151,7 @@ fn survivors_take_over_a_failed_drones_viewpoints() {
     };
     let r = simulate(&small, &plan, &o).unwrap();
     assert!(r.completed);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?} {:?}", r.collisions, r.breaches);
     assert!(r
         .events
         .iter()
@@ -184,7 +184,7 @@ fn a_fleet_flown_faster_than_the_default_speed_limit_keeps_off_the_buildings() {
     };
     assert!(o.speed_mps > o.vehicle.max_speed_mps);
     let r = simulate(&s, &plan, &o).unwrap();
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?} {:?}", r.collisions, r.breaches);
     assert!(r.completed, "all landed within {} s", r.duration_s);
     assert_eq!(r.captures.len(), plan.cameras.len());
 }

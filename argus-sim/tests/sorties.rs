@@ -64,7 +64,7 @@ fn three_batteries_every_camera_once_every_sortie_within_its_battery() {
     assert!(unlimited < routing.makespan_s(), "{routing}");
 
     let report = simulate(&s, &plan, &options(&s)).unwrap();
-    assert!(report.completed && report.collisions.is_empty());
+    assert!(report.completed && report.safe());
     assert_eq!(report.viewpoints_visited().len(), plan.cameras.len());
     assert_eq!(report.captured().len(), s.targets.len());
     let flown: Vec<_> = report.sorties_of(0).collect();

@@ -79,7 +79,7 @@ fn standing_targets_are_all_covered_once_the_drones_arrive() {
         })
         .collect();
     let r = watch(&s, 3, 5.0, 60.0, &options(&s));
-    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed && r.safe(), "{:?}", defects(&r));
     assert_eq!(r.replans.len(), 12);
     let settled = r.settled_at().expect("every drone arrives");
     assert!(settled < 60.0);
@@ -117,7 +117,7 @@ fn walking_targets_are_followed_handed_over_and_the_run_is_deterministic() {
     let s = walkers(2);
     let o = options(&s);
     let r = watch(&s, 3, 5.0, 60.0, &o);
-    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed && r.safe(), "{:?}", defects(&r));
     assert_eq!(r.replans.len(), 12);
     assert!(r.events.iter().any(|e| e.kind == EventKind::Replan));
     // Coverage is sampled twice a second over the whole run, and the drones cover some of
@@ -153,7 +153,7 @@ fn a_failed_drones_targets_are_handed_over_at_once() {
         ..options(&s)
     };
     let r = watch(&s, 3, 10.0, 50.0, &o);
-    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed && r.safe(), "{:?}", defects(&r));
     let failure = r
         .events
         .iter()
@@ -207,7 +207,7 @@ fn walkers_in_straight_lines_are_covered_once_the_drones_have_arrived() {
         })
         .collect();
     let r = watch(&s, 4, 2.0, 90.0, &options(&s));
-    assert!(r.completed && r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.completed && r.safe(), "{:?}", defects(&r));
     let settled = r.settled_at().expect("every drone arrives");
     let fraction = r.coverage_fraction(settled, 90.0).unwrap();
     println!(
@@ -229,19 +229,19 @@ fn drones_flying_out_look_at_walkers_the_others_have_not_reached() {
         ..options(&s)
     };
     let r = watch(&s, 10, 2.0, 14.0, &o);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?}", defects(&r));
     let fraction = r.coverage_fraction(6.0, 14.0).unwrap();
     assert!(fraction >= 0.18, "{fraction}");
 }
 
 /// The walking plaza of `seed`, watched by `drones` replanning every 2 s for `until_s` in
-/// `environment`; the collisions.
+/// `environment`; its defects (every collision and airspace breach, as logged).
 fn walking_plaza_in(
     seed: u64,
     environment: argus_sim::Environment,
     drones: usize,
     until_s: f64,
-) -> Vec<(usize, String)> {
+) -> Vec<String> {
     walking_plaza_replanned(seed, environment, drones, 2.0, until_s)
 }
 
@@ -252,7 +252,7 @@ fn walking_plaza_replanned(
     drones: usize,
     replan_s: f64,
     until_s: f64,
-) -> Vec<(usize, String)> {
+) -> Vec<String> {
     let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
         seed,
         walk_mps: Some(0.8),
@@ -264,7 +264,16 @@ fn walking_plaza_replanned(
         duration_s: 2.0 * until_s,
         ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
     };
-    watch(&s, drones, replan_s, until_s, &o).collisions
+    defects(&watch(&s, drones, replan_s, until_s, &o))
+}
+
+/// The events of `r` that are defects: collisions and airspace breaches.
+fn defects(r: &SimReport) -> Vec<String> {
+    r.events
+        .iter()
+        .filter(|e| e.kind.is_defect())
+        .map(|e| format!("{:.1} s: {}", e.t, e.text))
+        .collect()
 }
 
 /// An environment with this GNSS σ (none at 0) and wind (mean east, north, gusts; m/s).
@@ -284,8 +293,8 @@ fn on_a_gnss_estimate_in_wind_the_watch_keeps_off_the_walls() {
     // wind with gusts: the moves keep the estimate's error bound clear as well as the braking
     // distance, and no drone touches a building (one did at 24 s when they kept only the
     // latter).
-    let collisions = walking_plaza_in(2, windy(1.0, [5.0, 0.0, 1.5]), 10, 30.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_in(2, windy(1.0, [5.0, 0.0, 1.5]), 10, 30.0);
+    assert!(defects.is_empty(), "{defects:?}");
 }
 
 #[test]
@@ -295,8 +304,8 @@ fn in_a_strong_gusty_wind_twenty_drones_keep_apart() {
     // got to at every step (the gusts pushed them on into each other) and integral action
     // wound up on the lag behind moving setpoints. Braking drones now hold where they began
     // to (`setpoint::tests` has that rule), and a disturbance observer cancels the wind.
-    let collisions = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 35.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_in(3, windy(0.0, [6.0, 2.0, 2.0]), 20, 35.0);
+    assert!(defects.is_empty(), "{defects:?}");
 }
 
 #[test]
@@ -305,8 +314,8 @@ fn on_a_gnss_estimate_the_watch_keeps_its_vertical_error_clear_of_kiosks() {
     // in a 5 m/s wind with gusts: d6, its altitude estimate reading 1 m high, flew into kiosk4
     // at 115.5 s while moves kept 1 m above it. Every decision now takes the scene with
     // obstacles and people raised by the vertical error bound (2 m).
-    let collisions = walking_plaza_in(4, windy(1.0, [5.0, 0.0, 1.5]), 10, 120.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_in(4, windy(1.0, [5.0, 0.0, 1.5]), 10, 120.0);
+    assert!(defects.is_empty(), "{defects:?}");
 }
 
 #[test]
@@ -316,8 +325,8 @@ fn on_a_gnss_estimate_in_wind_a_drone_that_holds_keeps_off_the_one_it_stops() {
     // said it was, which followed the fleet's common error as it wandered while d7 held its
     // point, and crept into d7 at 426.1 s. A drone that holds now keeps the point where it
     // began to (`setpoint::tests` has the rule).
-    let collisions = walking_plaza_in(7, windy(1.0, [5.0, 0.0, 1.5]), 20, 430.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_in(7, windy(1.0, [5.0, 0.0, 1.5]), 20, 430.0);
+    assert!(defects.is_empty(), "{defects:?}");
 }
 
 #[test]
@@ -326,8 +335,8 @@ fn a_drone_set_aside_on_the_first_leg_of_its_way_keeps_off_the_buildings() {
     // into building4 when a drone set aside by the separation layer was put back onto its way
     // only from the way's second leg on (a move's first leg starts where the drone is, and
     // was not on the way's points). Every leg now is (`drone::tests` has the rule).
-    let collisions = walking_plaza_replanned(2, argus_sim::Environment::CALM, 20, 1.0, 90.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_replanned(2, argus_sim::Environment::CALM, 20, 1.0, 90.0);
+    assert!(defects.is_empty(), "{defects:?}");
 }
 
 #[test]
@@ -342,7 +351,7 @@ fn in_a_strong_wind_every_drone_comes_down() {
         ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), windy(0.0, [6.0, 2.0, 2.0]))
     };
     let r = watch(&s, 10, 2.0, 120.0, &o);
-    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert!(r.safe(), "{:?}", defects(&r));
     let up: Vec<usize> = r
         .sorties
         .iter()
@@ -358,6 +367,60 @@ fn a_drone_with_nowhere_to_step_aside_keeps_off_one_coming_down_onto_it() {
     // σ = 0.5 m in a 6 m/s wind with 2 m/s gusts: d13 came down onto d14's place as d14
     // left it, and d14, with nowhere beside it free, rose into d13 at 33.6 s
     // (`setpoint::tests` has the rule).
-    let collisions = walking_plaza_in(17, windy(0.5, [6.0, 2.0, 2.0]), 20, 40.0);
-    assert!(collisions.is_empty(), "{collisions:?}");
+    let defects = walking_plaza_in(17, windy(0.5, [6.0, 2.0, 2.0]), 20, 40.0);
+    assert!(defects.is_empty(), "{defects:?}");
+}
+
+#[test]
+fn a_drone_sent_out_of_the_airspace_is_reported_as_a_breach() {
+    // One walker, and a planner whose only configuration for it lies 200 m away: the drone
+    // flies there, out of the box round the scene, and the run says so.
+    let s = argus_core::file::parse_scenario(
+        r#"{"format": "argus-scenario/1",
+        "camera": {"aov_deg": 75, "r_max": 3},
+        "targets": [{"id": "t1", "a": [4, 4], "b": [4.4, 4]}],
+        "tracks": [{"target": "t1", "waypoints": [{"t": 60, "at": [5.2, 4]}]}]}"#,
+        "walk.json",
+        "walk",
+    )
+    .unwrap();
+    let far = |s: &Scenario| {
+        Ok(argus_core::file::SetSystem {
+            targets: s.targets.iter().map(|t| t.id.clone()).collect(),
+            configurations: vec![argus_core::file::SetConfiguration {
+                position: argus_core::file::Position {
+                    xy: [200.0, 4.0],
+                    z: None,
+                },
+                heading_deg: 180.0,
+                tilt_deg: None,
+                covers: vec!["t1".into()],
+            }],
+        })
+    };
+    let o = SimOptions {
+        altitude: 1.0,
+        speed_mps: 4.0,
+        duration_s: 400.0,
+        ..Default::default()
+    };
+    let w = Surveillance {
+        replan_s: 5.0,
+        until_s: 80.0,
+        planner: &far,
+    };
+    let r = surveil(&s, 1, &o, &w, |_| {}).unwrap();
+    assert!(r.collisions.is_empty(), "{:?}", r.collisions);
+    assert_eq!(r.breaches.len(), 1, "{:?}", r.breaches);
+    assert!(!r.safe());
+    let fence = r
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::Fence)
+        .unwrap();
+    assert!(
+        fence.text.starts_with("d1 left the airspace"),
+        "{}",
+        fence.text
+    );
 }

@@ -7,7 +7,8 @@
 //! /scene     SceneUpdate      obstacles (in world) and targets (in their own frames) as line
 //!                             outlines, once, at t = 0
 //! /events    Log              take-off, arrive, capture, land, collision, failure, reroute,
-//!                             replan, handover (name: the drone, or `fleet`)
+//!                             replan, handover, fence (name: the drone, or `fleet`);
+//!                             collisions and fence breaches at level ERROR
 //! ```
 //!
 //! Log times are simulated time in nanoseconds from 0.
@@ -218,7 +219,7 @@ pub fn write(path: &Path, s: &Scenario, r: &SimReport) -> Result<(), CliError> {
         tf.log_with_time(transform, *time);
     }
     for e in &r.events {
-        let level = if e.kind == argus_sim::EventKind::Collision {
+        let level = if e.kind.is_defect() {
             log::Level::Error
         } else {
             log::Level::Info

@@ -280,7 +280,7 @@ fn fly_routes(
     }
     finish_sim(args, scenario, &report, Some(&plan), &mut out)?;
     let ok = report.completed
-        && report.collisions.is_empty()
+        && report.safe()
         && report.viewpoints_visited().len() == plan.cameras.len()
         && passes != Some(false);
     out.code = if ok { 0 } else { 1 };
@@ -363,7 +363,7 @@ fn watch(
         out.stderr.push_str(&recorded(&recording.0, t0));
     }
     finish_sim(args, scenario, &report, None, &mut out)?;
-    out.code = if report.completed && report.collisions.is_empty() {
+    out.code = if report.completed && report.safe() {
         0
     } else {
         1

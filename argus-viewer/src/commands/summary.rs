@@ -110,7 +110,8 @@ pub(crate) fn sim_summary(s: &Scenario, plan: &Plan, r: &SimReport, wall_s: f64)
     text
 }
 
-/// What every run reports: simulated time and speed, collisions, tracking error, failures.
+/// What every run reports: simulated time and speed, collisions, airspace breaches, tracking
+/// error, failures.
 fn run_summary(r: &SimReport, wall_s: f64) -> String {
     let mut text = format!(
         "simulated {:.1} s in {:.2} s ({:.0}× real time){}\n",
@@ -125,20 +126,21 @@ fn run_summary(r: &SimReport, wall_s: f64) -> String {
     );
     let (rms, max) = r.tracking_error_m();
     text.push_str(&format!(
-        "collisions: {}; tracking error in flight: {rms:.2} m RMS, {max:.2} m at most; energy: {:.0} J in all\n",
+        "collisions: {}; left the airspace: {}; tracking error in flight: {rms:.2} m RMS, {max:.2} m at most; energy: {:.0} J in all\n",
         r.collisions.len(),
+        r.breaches.len(),
         r.energy_j.iter().sum::<f64>()
     ));
     for e in r.events.iter().filter(|e| {
         matches!(
             e.kind,
-            EventKind::Failure | EventKind::Reroute | EventKind::Collision
+            EventKind::Failure | EventKind::Reroute | EventKind::Collision | EventKind::Fence
         )
     }) {
-        let kind = if e.kind == EventKind::Collision {
-            "COLLISION"
-        } else {
-            e.kind.name()
+        let kind = match e.kind {
+            EventKind::Collision => "COLLISION",
+            EventKind::Fence => "FENCE",
+            _ => e.kind.name(),
         };
         text.push_str(&format!("  {:.1} s {kind}: {}\n", e.t, e.text));
     }

@@ -34,7 +34,7 @@
 //! drones/<d>/thrust/r0…r3       rotor thrusts, N
 //! drones/<d>/energy_j           energy spent, J
 //! drones/<d>/tracking_error_m   distance from the setpoint, m
-//! events                        mission events: takeoff, arrive, capture, land, collision
+//! events                        mission events: takeoff, arrive, capture, land, collision, fence
 //! ```
 
 /// Everything spatial.

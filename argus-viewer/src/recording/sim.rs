@@ -137,7 +137,7 @@ impl Recording {
         let rec = self.stream();
         for e in &r.events {
             rec.set_duration_secs(SIM_TIME, e.t);
-            let level = if e.kind == argus_sim::EventKind::Collision {
+            let level = if e.kind.is_defect() {
                 rerun::TextLogLevel::ERROR
             } else {
                 rerun::TextLogLevel::INFO
