@@ -241,9 +241,21 @@ pub const LEAD_S: f64 = 1.0;
 /// gain.
 pub const SWITCH_S: f64 = 3.0;
 
+/// What a target of the view a drone holds counts in the pairing ([`assign_views`]) when a
+/// view chosen before covers it too, against 1 for a target it adds: the second view is a
+/// hedge against the first losing the target as it walks (out of range, out of the angle of
+/// view, turned away) before the next replan, and a drone that keeps it is not pulled away
+/// to add one target seconds later. On the walking plazas of plaza-walk and seeds 2–8 (20
+/// drones, replanning every 2 s for 120 s) 0.25 covers 65.4 % against 63.3 % without
+/// (0.15: 65.0 %, 0.4: 64.3 %); with 5 and 10 drones, which have few views to spare, as much
+/// within a run's noise (30.6 against 31.1 %, 45.9 against 46.1 %). Counting such targets for
+/// views a drone would fly to as well sends spare drones about for them: 50.7 % against
+/// 61.6 % (plaza-walk and seeds 2, 3 and 5, 20 drones).
+pub const REDUNDANT_HOLD: f64 = 0.25;
+
 /// Configurations for the drones, each drone at most one, chosen greedily to deliver the most
 /// coverage: a pair (drone `k`, offer `c`) is worth the targets `c` adds to those chosen
-/// before times `h · exp(−t / h)`, `h` the horizon for so many targets and drones
+/// before (and, for the offer `k` holds, [`REDUNDANT_HOLD`] for each of its others) times `h · exp(−t / h)`, `h` the horizon for so many targets and drones
 /// ([`horizon_s`]), `t` the time it costs `k` to be there (0
 /// for the offer it holds, `eta(k, c)` for any other, infinite for a pair that cannot be). An
 /// offer held by one drone is for that drone only; none is within [`SPACING_M`] of one chosen
@@ -315,7 +327,12 @@ fn pair(
     let h = horizon_s(targets, drones.len());
     let worth = |covered: &[bool], c: usize, t0: f64| {
         let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
-        adds as f64 * h * (-t0 / h).exp()
+        let kept = if offers[c].holder.is_some() {
+            REDUNDANT_HOLD * (offers[c].covers.len() - adds) as f64
+        } else {
+            0.0
+        };
+        (adds as f64 + kept) * h * (-t0 / h).exp()
     };
     // Per offer, the drones that may take it: (start time, exact, drone), earliest first.
     let mut queues: Vec<Vec<(f64, bool, usize)>> = (0..offers.len())
@@ -528,6 +545,33 @@ mod tests {
         assert_eq!(assign_views(&offers, 8, &[0, 1], eta), vec![Some(0), None]);
     }
 
+    #[test]
+    fn a_drone_keeps_a_view_another_covers_too_unless_a_move_adds_enough() {
+        // Drone 1's view covers drone 0's two targets and one more, so it comes first; drone
+        // 0's view then adds nothing, but keeping it is worth 2 · 0.25 · 5 = 2.5, more than
+        // flying 5 s to add target 3 (5 · e^−1 = 1.8) and less than flying 2 s (5 · e^−0.4
+        // = 3.4).
+        let apart = |x: f64, o: Offer| Offer {
+            position: DVec3::new(x, 0.0, 4.0),
+            ..o
+        };
+        let offers = [
+            apart(0.0, offer(&[0, 1], Some(0))),
+            apart(5.0, offer(&[0, 1, 2], Some(1))),
+            apart(10.0, offer(&[3], None)),
+        ];
+        let far = |k: usize, _: usize| if k == 0 { 5.0 } else { f64::INFINITY };
+        let near = |k: usize, _: usize| if k == 0 { 2.0 } else { f64::INFINITY };
+        assert_eq!(
+            assign_views(&offers, 8, &[0, 1], far),
+            vec![Some(0), Some(1)]
+        );
+        assert_eq!(
+            assign_views(&offers, 8, &[0, 1], near),
+            vec![Some(2), Some(1)]
+        );
+    }
+
     /// The greedy pairing by a scan of every pair at every step: the best worth, then the
     /// earliest drone, then the earliest offer; a crowded best offer is dropped.
     fn scan(
@@ -549,8 +593,12 @@ mod tests {
                         None => eta(k, c),
                     };
                     let adds = offers[c].covers.iter().filter(|&&t| !covered[t]).count();
+                    let kept = match offers[c].holder {
+                        Some(_) => REDUNDANT_HOLD * (offers[c].covers.len() - adds) as f64,
+                        None => 0.0,
+                    };
                     let h = horizon_s(targets, drones.len());
-                    let w = adds as f64 * h * (-t0 / h).exp();
+                    let w = (adds as f64 + kept) * h * (-t0 / h).exp();
                     if w > 0.0 && best.is_none_or(|(bw, _, _)| w > bw) {
                         best = Some((w, i, c));
                     }
