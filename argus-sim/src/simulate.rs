@@ -221,8 +221,10 @@ struct Run<'a> {
     held: Vec<Option<DVec3>>,
     /// What each drone has touched already (a contact is logged once).
     touching: BTreeSet<(usize, String)>,
-    /// The box the drones must stay in, and which are outside it now.
+    /// The box the drones must stay in.
     airspace: Airspace,
+    /// Per drone, whether it is outside the airspace now (a breach is logged once per
+    /// excursion).
     outside: Vec<bool>,
     /// Watching: what the fleet has seen of the targets' motion.
     observer: Observer,

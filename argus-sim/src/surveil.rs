@@ -255,12 +255,13 @@ pub const REDUNDANT_HOLD: f64 = 0.25;
 
 /// Configurations for the drones, each drone at most one, chosen greedily to deliver the most
 /// coverage: a pair (drone `k`, offer `c`) is worth the targets `c` adds to those chosen
-/// before (and, for the offer `k` holds, [`REDUNDANT_HOLD`] for each of its others) times `h · exp(−t / h)`, `h` the horizon for so many targets and drones
-/// ([`horizon_s`]), `t` the time it costs `k` to be there (0
+/// before (and, for the offer `k` holds, [`REDUNDANT_HOLD`] for each of its others) times
+/// `h · exp(−t / h)`, `h` the horizon for so many targets and drones ([`horizon_s`]), `t` the
+/// time it costs `k` to be there (0
 /// for the offer it holds, `eta(k, c)` for any other, infinite for a pair that cannot be). An
 /// offer held by one drone is for that drone only; none is within [`SPACING_M`] of one chosen
-/// before. Returns, per drone (`drones` of them), the offer chosen for it; drones whose every
-/// move adds nothing get none.
+/// before. Returns, per drone (`drones` of them), the offer chosen for it; drones for which
+/// every pair left is worth nothing get none.
 pub fn assign_views(
     offers: &[Offer],
     targets: usize,
