@@ -20,6 +20,7 @@
 //!   it until the heading is reached; NAV_LOITER_TIME (19) at the camera for the dwell and the
 //!   longest turn, so the drone stays while it turns and shoots.
 
+use crate::airspace::Airspace;
 use crate::environment::Environment;
 use crate::error::MissionError;
 use crate::mission::Task;
@@ -38,9 +39,6 @@ pub use wpl::wpl;
 
 /// The acceptance radius of every waypoint when the plan has no positioning tolerance, m.
 pub const DEFAULT_ACCEPTANCE_M: f64 = 0.5;
-
-/// How far outside everything the mission flies the geofence lies, m.
-pub const FENCE_MARGIN_M: f64 = 20.0;
 
 /// MAVLink commands written (common.xml).
 pub mod command {
@@ -159,9 +157,14 @@ pub struct Mission {
     pub items: Vec<MissionItem>,
     /// Cruise speed, m/s.
     pub cruise_mps: f64,
-    /// The geofence: a polygon (WGS84, counter-clockwise) around everything the fleet flies
-    /// past, [`FENCE_MARGIN_M`] out.
+    /// The geofence: the airspace the simulator holds the fleet to
+    /// ([`Airspace`](crate::airspace::Airspace)) seen from above, a polygon (WGS84,
+    /// counter-clockwise).
     pub fence: Vec<Geodetic>,
+    /// The airspace's ceiling above the drone's home, m: for the autopilot's own altitude
+    /// fence (PX4's `GF_MAX_VER_DIST`, ArduPilot's `FENCE_ALT_MAX`), which a `.plan` file
+    /// cannot carry.
+    pub ceiling_m: f64,
 }
 
 /// Why missions cannot be written.
@@ -227,7 +230,8 @@ pub fn missions(
         r if r > 0.0 => r,
         _ => DEFAULT_ACCEPTANCE_M,
     };
-    let fence = fence(scenario, plan, &tasks, &frame);
+    let air = Airspace::of(scenario, Some(plan), &tasks, &o);
+    let fence = fence(&air, &frame);
     let mut out = Vec::new();
     for (k, (routes, tasks)) in by_drone(&plan.routes).iter().zip(&tasks).enumerate() {
         let home = pads.of(k);
@@ -252,6 +256,7 @@ pub fn missions(
                 items: writer.items(tasks),
                 cruise_mps: fleet.speed_mps,
                 fence: fence.clone(),
+                ceiling_m: air.max.z - home.z,
             });
         }
     }
@@ -390,33 +395,11 @@ impl Writer<'_> {
     }
 }
 
-/// A box around the targets, obstacles, cameras and every point the missions fly through,
-/// [`FENCE_MARGIN_M`] out, counter-clockwise, in WGS84.
-fn fence(scenario: &Scenario, plan: &Plan, tasks: &[Vec<Task>], frame: &EnuFrame) -> Vec<Geodetic> {
-    let mut lo = glam::DVec2::splat(f64::INFINITY);
-    let mut hi = glam::DVec2::splat(f64::NEG_INFINITY);
-    let mut add = |p: glam::DVec2| {
-        lo = lo.min(p);
-        hi = hi.max(p);
-    };
-    for t in &scenario.targets {
-        add(t.a);
-        add(t.b);
-    }
-    for o in &scenario.obstacles {
-        o.points.iter().for_each(|&p| add(p));
-    }
-    for c in &plan.cameras {
-        add(glam::DVec2::from(c.position.xy));
-    }
-    for task in tasks.iter().flatten() {
-        if let Task::Fly { points, .. } = task {
-            points.iter().for_each(|p| add(p.truncate()));
-        }
-    }
-    let (lo, hi) = (lo - FENCE_MARGIN_M, hi + FENCE_MARGIN_M);
-    [(lo.x, lo.y), (hi.x, lo.y), (hi.x, hi.y), (lo.x, hi.y)]
+/// The airspace the simulator holds the fleet to ([`Airspace::of`]) seen from above,
+/// counter-clockwise, in WGS84.
+fn fence(air: &Airspace, frame: &EnuFrame) -> Vec<Geodetic> {
+    air.corners()
         .into_iter()
-        .map(|(x, y)| frame.to_geodetic(DVec3::new(x, y, 0.0)))
+        .map(|p| frame.to_geodetic(p.extend(0.0)))
         .collect()
 }

@@ -246,7 +246,7 @@ impl<'a> Run<'a> {
     ) -> Self {
         let n = tasks.len();
         let on_pad = |k: usize| o.pads().of(k) + DVec3::Z * o.vehicle.radius_m;
-        let pads: Vec<DVec3> = (0..n).map(|k| o.pads().of(k)).collect();
+        let airspace = Airspace::of(scenario, plan, &tasks, o);
         Run {
             scenario,
             o,
@@ -274,7 +274,7 @@ impl<'a> Run<'a> {
             disturbance: vec![DisturbanceObserver::default(); n],
             held: vec![None; n],
             touching: BTreeSet::new(),
-            airspace: Airspace::of(scenario, plan, &pads, o.altitude, n, &o.environment),
+            airspace,
             outside: vec![false; n],
             observer: Observer::default(),
             next_refine: 0.0,

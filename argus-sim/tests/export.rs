@@ -176,6 +176,9 @@ fn check(s: &Scenario, plan: &Plan, mission: &Mission, firmware: Firmware, forma
             "{file:?} {id}: yaw {yaw} against {expected}"
         );
     }
+    if format == "plan" {
+        inside_the_fence(&text, &items, &frame, home_alt, mission.ceiling_m, &file);
+    }
     // Home is the drone's pad.
     let pad = frame.to_enu(Geodetic {
         lat_deg: home[0],
@@ -186,6 +189,62 @@ fn check(s: &Scenario, plan: &Plan, mission: &Mission, firmware: Firmware, forma
         pad.z.abs() < 0.05 && pad.truncate().length() < 20.0,
         "{pad}"
     );
+}
+
+/// Every positioned item of a `.plan` file lies within its geofence polygon (a box in the
+/// local frame, as `argus export` writes it) and under `ceiling_m` above home.
+fn inside_the_fence(
+    text: &str,
+    items: &[Read],
+    frame: &EnuFrame,
+    home_alt: f64,
+    ceiling_m: f64,
+    file: &Path,
+) {
+    let v: serde_json::Value = serde_json::from_str(text).unwrap();
+    let polygons = v["geoFence"]["polygons"].as_array().unwrap();
+    assert_eq!(polygons.len(), 1, "{file:?}");
+    assert_eq!(polygons[0]["inclusion"], true);
+    let corners: Vec<glam::DVec3> = polygons[0]["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            frame.to_enu(Geodetic {
+                lat_deg: c[0].as_f64().unwrap(),
+                lon_deg: c[1].as_f64().unwrap(),
+                alt_m: frame.origin().alt_m,
+            })
+        })
+        .collect();
+    assert_eq!(corners.len(), 4, "{file:?}");
+    let lo = corners.iter().fold(glam::DVec3::INFINITY, |a, &c| a.min(c));
+    let hi = corners
+        .iter()
+        .fold(glam::DVec3::NEG_INFINITY, |a, &c| a.max(c));
+    let positioned = items
+        .iter()
+        .filter(|i| i.params[4].is_finite() && i.params[4] != 0.0);
+    let mut n = 0;
+    for item in positioned {
+        let at = frame.to_enu(Geodetic {
+            lat_deg: item.params[4],
+            lon_deg: item.params[5],
+            alt_m: home_alt + item.params[6],
+        });
+        let (x, y) = (at.x, at.y);
+        assert!(
+            x > lo.x && x < hi.x && y > lo.y && y < hi.y,
+            "{file:?}: item {} at {at} outside the fence {lo}–{hi}",
+            item.command
+        );
+        assert!(
+            item.params[6] < ceiling_m,
+            "{file:?}: {at} above {ceiling_m} m"
+        );
+        n += 1;
+    }
+    assert!(n > 0, "{file:?}: no positioned item");
 }
 
 #[test]

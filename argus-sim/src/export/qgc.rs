@@ -16,7 +16,7 @@ const QUADROTOR: u8 = 2;
 /// # use argus_core::geo::Geodetic;
 /// let home = Geodetic { lat_deg: 47.4, lon_deg: 8.5, alt_m: 488.0 };
 /// let m = Mission { drone: "d1".into(), name: "d1".into(), home, cameras: vec![], cruise_mps: 3.0,
-///     items: vec![MissionItem { command: 20, frame: 2, params: [0.0; 7] }], fence: vec![home; 3] };
+///     items: vec![MissionItem { command: 20, frame: 2, params: [0.0; 7] }], fence: vec![home; 3], ceiling_m: 30.0 };
 /// let plan: serde_json::Value = serde_json::from_str(&qgc_plan(&m, Firmware::Px4)).unwrap();
 /// assert_eq!(plan["mission"]["firmwareType"], 12);
 /// assert_eq!(plan["mission"]["items"][0]["command"], 20);

@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 /// # use argus_core::geo::Geodetic;
 /// let home = Geodetic { lat_deg: 47.4, lon_deg: 8.5, alt_m: 488.0 };
 /// let m = Mission { drone: "d1".into(), name: "d1".into(), home, cameras: vec![], cruise_mps: 3.0,
-///     items: vec![MissionItem { command: 20, frame: 2, params: [0.0; 7] }], fence: vec![] };
+///     items: vec![MissionItem { command: 20, frame: 2, params: [0.0; 7] }], fence: vec![], ceiling_m: 30.0 };
 /// let text = wpl(&m);
 /// let rows: Vec<&str> = text.lines().collect();
 /// assert_eq!(rows[0], "QGC WPL 110");

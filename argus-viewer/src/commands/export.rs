@@ -58,6 +58,15 @@ pub fn export(args: &ExportArgs) -> Result<Output, CliError> {
             m.cameras.len()
         ));
     }
+    if let Some(ceiling) = missions.iter().map(|m| m.ceiling_m).reduce(f64::min) {
+        let inside = match args.format {
+            Format::QgcPlan => "each .plan holds its geofence polygon",
+            Format::Wpl => "WPL files hold no geofence",
+        };
+        out.stderr.push_str(&format!(
+            "geofence: the airspace the simulation holds the fleet to ({inside}); its ceiling is {ceiling:.1} m above the pads: set PX4's GF_MAX_VER_DIST or ArduPilot's FENCE_ALT_MAX to it\n"
+        ));
+    }
     if plan.pose_tolerance().horizontal == 0.0 {
         out.stderr.push_str(&format!(
             "note: the plan has no positioning tolerance, so waypoints accept within {} m; a drone on GNSS misses its pose by more (plan with --tolerance M for the error it has)\n",
