@@ -18,7 +18,8 @@ pub const FENCE_MARGIN_M: f64 = 10.0;
 /// A box in the run's frame (ENU, metres) that the drones must not leave.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Airspace {
-    /// South-west corner, on the ground.
+    /// South-west corner. Its z is −∞: there is no floor, since the ground is a collider and
+    /// touching anything is logged as a collision.
     pub min: DVec3,
     /// North-east corner at the ceiling.
     pub max: DVec3,
@@ -88,7 +89,7 @@ impl Airspace {
         let tops = scenario
             .obstacles
             .iter()
-            .map(|o| o.height.unwrap_or(0.0))
+            .map(|obstacle| obstacle.height.unwrap_or(0.0))
             .chain(
                 scenario
                     .targets
