@@ -113,6 +113,16 @@ enum Mode<'a> {
     },
 }
 
+impl<'a> Mode<'a> {
+    /// The plan whose routes are flown; none while watching.
+    fn plan(&self) -> Option<&'a Plan> {
+        match self {
+            Mode::Routes(plan) => Some(plan),
+            Mode::Watch { .. } => None,
+        }
+    }
+}
+
 fn run(
     scenario: &Scenario,
     tasks: Vec<Vec<Task>>,
@@ -122,11 +132,7 @@ fn run(
 ) -> Result<SimReport, MissionError> {
     o.pads()
         .check(scenario, tasks.len(), o.environment.clearance_m())?;
-    let plan = match &mode {
-        Mode::Routes(plan) => Some(*plan),
-        Mode::Watch { .. } => None,
-    };
-    let mut run = Run::new(scenario, tasks, plan, o);
+    let mut run = Run::new(scenario, tasks, mode.plan(), o);
     let steps = (o.duration_s * o.rate_hz).ceil() as u64;
     let sample_every = (o.rate_hz / o.sample_hz).round().max(1.0) as u64;
     let cover_every = (o.rate_hz / o.coverage_hz).round().max(1.0) as u64;
@@ -150,11 +156,7 @@ fn run(
             }
             run.watch(t, s, next, ended)?;
         }
-        let plan = match &mode {
-            Mode::Routes(plan) => *plan,
-            Mode::Watch { .. } => &no_plan,
-        };
-        let (states, truth) = run.advance_all(t, plan);
+        let (states, truth) = run.advance_all(t, mode.plan().unwrap_or(&no_plan));
         let airborne = run.fly(step % sample_every == 0, t, &states, &truth);
         run.log_breaches(t, &truth);
         if step % cover_every == 0 {
