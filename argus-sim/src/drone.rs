@@ -6,7 +6,7 @@ use crate::controller::{Setpoint, State};
 use crate::mission::Task;
 use crate::options::SimOptions;
 use crate::report::{Capture, Event, EventKind, SimReport, SortieFlown};
-use crate::setpoint::{approach, KEEP_OUT_M, LANDING_MPS};
+use crate::setpoint::{approach, paced, KEEP_OUT_M, LANDING_MPS};
 use crate::watch::TRACK_RADIUS_M;
 use argus_core::file::Plan;
 use argus_core::geometry::normalize_signed;
@@ -234,7 +234,8 @@ pub(crate) fn advance(
                             sp.velocity = DVec3::ZERO;
                             return;
                         }
-                        if !approach(sp, goal, o.speed_mps, dt) {
+                        let speed = paced(o.speed_mps, sp, state.position, state.velocity);
+                        if !approach(sp, goal, speed, dt) {
                             return;
                         }
                         if leg + 1 < points.len() {
@@ -325,7 +326,8 @@ pub(crate) fn advance(
                         // speed; turn at the yaw rate; the gimbal at once.
                         let (want, yaw) = w.follow(now, sp.position);
                         // Once with the group, move with it: its velocity is fed forward.
-                        if approach(sp, want, o.speed_mps, dt) {
+                        let speed = paced(o.speed_mps, sp, state.position, state.velocity);
+                        if approach(sp, want, speed, dt) {
                             sp.velocity = w.velocity(now, t).extend(0.0);
                         }
                         let turn = normalize_signed(yaw - sp.yaw);
