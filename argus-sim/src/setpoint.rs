@@ -50,6 +50,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// altitude, descents past a drone that holds, two drones sent to one place, and drones that
 /// lag their setpoints after a sharp turn.
 ///
+/// No drone is lifted above `ceiling_m`: one that would be holds the point where it began to
+/// instead, so that no chain of lifts carries a drone away (the run passes the top of its
+/// airspace less [`crate::airspace::FENCE_MARGIN_M`]).
+///
 /// `margin` widens [`SEPARATION_M`] and [`LEVEL_M`] by how far the drones' position estimates
 /// may be off from each other horizontally and vertically (0 with a perfect estimate): two
 /// drones whose altitude estimates differ by less than the vertical error are level as far as
@@ -60,6 +64,7 @@ pub(crate) fn separate(
     flying: &[bool],
     now: &Scenario,
     margin: Margin,
+    ceiling_m: f64,
     held: &mut [Option<DVec3>],
 ) {
     let separation = SEPARATION_M + margin.horizontal_m;
@@ -194,10 +199,14 @@ pub(crate) fn separate(
         let is_above = |j: usize| positions[j].is_some_and(|there| there.z > here.z);
         let above = conflicts.iter().any(|&j| is_above(j));
         let sink = here - DVec3::Z * separation;
+        let rise = here + DVec3::Z * separation;
         let holds = place.is_none()
-            && above
-            && (sink.z < walkers_heads(now)
-                || !crate::path::clear(now, here.truncate(), here.truncate(), sink.z));
+            && if above {
+                sink.z < walkers_heads(now)
+                    || !crate::path::clear(now, here.truncate(), here.truncate(), sink.z)
+            } else {
+                rise.z > ceiling_m
+            };
         match (place, motion[k]) {
             // Holding, it keeps the point where it began to, as the others it stops do: a
             // setpoint at wherever its estimate says it is now follows the fleet's common
@@ -208,7 +217,7 @@ pub(crate) fn separate(
                 setpoints[k].position = match place {
                     Some(p) => p,
                     None if above => sink,
-                    None => here + DVec3::Z * separation,
+                    None => rise,
                 };
                 // Hold there: no feed-forward carrying it on into the others.
                 setpoints[k].velocity = DVec3::ZERO;
@@ -228,8 +237,9 @@ pub(crate) fn separate(
         for j in others {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
                 let near = positions[j].is_some_and(|there| close(here, there));
-                if holds && near && is_above(j) && column_free(j, pj) {
-                    setpoints[j].position = pj + DVec3::Z * separation;
+                let lifted = pj + DVec3::Z * separation;
+                if holds && near && is_above(j) && column_free(j, pj) && lifted.z <= ceiling_m {
+                    setpoints[j].position = lifted;
                     setpoints[j].velocity = DVec3::ZERO;
                     aside[j] = true;
                 } else if holds || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
@@ -422,6 +432,7 @@ mod tests {
             &[true; N],
             &open_ground(),
             Margin::default(),
+            f64::INFINITY,
             held,
         );
     }
@@ -438,6 +449,7 @@ mod tests {
             &[true; N],
             scene,
             Margin::default(),
+            f64::INFINITY,
             &mut [None; N],
         );
     }
@@ -663,6 +675,35 @@ mod tests {
     }
 
     #[test]
+    fn a_drone_with_nowhere_to_step_aside_rises_but_not_through_the_ceiling() {
+        // d0 hovers level with d1, 0.3 m east of it, and d2–d5 stand where d1 would step
+        // aside to: d1 rises SEPARATION_M, unless that takes it above the ceiling; then it
+        // holds where it began to.
+        let (mut setpoints, mut motion) = cornered();
+        let level = D1 + DVec3::new(0.3, 0.0, 0.0);
+        setpoints[0].position = level;
+        motion[0] = Some((level, DVec3::ZERO));
+        let mut risen = setpoints;
+        apart(&mut risen, &motion);
+        assert_eq!(risen[1].position, D1 + DVec3::Z * SEPARATION_M);
+        let mut held = [None; 6];
+        separate(
+            &mut setpoints,
+            &motion,
+            &[true; 6],
+            &open_ground(),
+            Margin::default(),
+            D1.z + SEPARATION_M - 0.1,
+            &mut held,
+        );
+        assert_eq!(
+            (setpoints[1].position, setpoints[1].velocity),
+            (D1, DVec3::ZERO)
+        );
+        assert_eq!(held[1], Some(D1));
+    }
+
+    #[test]
     fn one_that_holds_lifts_a_drone_above_it_unless_another_is_over_that() {
         // d1 holds, cornered over a kiosk with d0 hovering above it: d0 rises clear of it,
         // straight up (d6, 1 m above d0, not there yet). With d6 there, d0 stops where it is
@@ -680,6 +721,7 @@ mod tests {
             &not_there,
             &kiosk,
             Margin::default(),
+            f64::INFINITY,
             &mut [None; 7],
         );
         assert_eq!(
@@ -699,6 +741,7 @@ mod tests {
             &not_there,
             &kiosk,
             Margin::default(),
+            f64::INFINITY,
             &mut [None; 7],
         );
         assert_eq!((back[0].position, back[1].position), (high, d1));
@@ -709,6 +752,7 @@ mod tests {
             &[true; 7],
             &kiosk,
             Margin::default(),
+            f64::INFINITY,
             &mut [None; 7],
         );
         assert_eq!((s6[0].position, s6[1].position), (d0, d1));
@@ -757,7 +801,15 @@ mod tests {
                 horizontal_m: 0.0,
                 vertical_m,
             };
-            separate(&mut s, &motion, &[true; 6], &walker, margin, &mut [None; 6]);
+            separate(
+                &mut s,
+                &motion,
+                &[true; 6],
+                &walker,
+                margin,
+                f64::INFINITY,
+                &mut [None; 6],
+            );
             assert_eq!(s[1].position, d1);
             assert_eq!(s[0].position, d0 + DVec3::Z * SEPARATION_M);
         }
@@ -781,6 +833,7 @@ mod tests {
             &[true; 7],
             &walker,
             Margin::default(),
+            f64::INFINITY,
             &mut held,
         );
         assert_eq!((first[0].position, first[1].position), (d0, d1));
@@ -795,6 +848,7 @@ mod tests {
             &[true; 7],
             &walker,
             Margin::default(),
+            f64::INFINITY,
             &mut held,
         );
         assert_eq!((later[0].position, later[1].position), (d0, d1));
@@ -841,6 +895,7 @@ mod tests {
                 &[true; 3],
                 &walker,
                 margin,
+                f64::INFINITY,
                 &mut held,
             );
             for (m, sp) in motion.iter_mut().zip(&setpoints) {

@@ -3,7 +3,7 @@
 //! targets), captures and what is covered now checked with the coverage predicate from the
 //! actual simulated pose.
 
-use crate::airspace::Airspace;
+use crate::airspace::{Airspace, FENCE_MARGIN_M};
 use crate::checker::Checker;
 use crate::controller::{control, Setpoint, State};
 use crate::disturbance::DisturbanceObserver;
@@ -570,6 +570,7 @@ impl<'a> Run<'a> {
                     horizontal_m: o.environment.relative_error_m(),
                     vertical_m: o.environment.vertical_relative_error_m(),
                 },
+                self.airspace.max.z - FENCE_MARGIN_M,
                 &mut self.held,
             );
         }
