@@ -157,9 +157,8 @@ pub struct Mission {
     pub items: Vec<MissionItem>,
     /// Cruise speed, m/s.
     pub cruise_mps: f64,
-    /// The geofence: the airspace the simulator holds the fleet to
-    /// ([`Airspace`](crate::airspace::Airspace)) seen from above, a polygon (WGS84,
-    /// counter-clockwise).
+    /// The geofence: the airspace the simulator holds the fleet to ([`Airspace`]) seen from
+    /// above, a polygon (WGS84, counter-clockwise).
     pub fence: Vec<Geodetic>,
     /// The airspace's ceiling above the drone's home, m: for the autopilot's own altitude
     /// fence (PX4's `GF_MAX_VER_DIST`, ArduPilot's `FENCE_ALT_MAX`), which a `.plan` file

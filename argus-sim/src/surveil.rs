@@ -259,8 +259,8 @@ pub const REDUNDANT_HOLD: f64 = 0.25;
 /// `h · exp(−t / h)`, `h` the horizon for so many targets and drones ([`horizon_s`]), `t` the
 /// time it costs `k` to be there (0 for the offer it holds, `eta(k, c)` for any other,
 /// infinite for a pair that cannot be). An offer held by one drone is for that drone only;
-/// none is within [`SPACING_M`] of one chosen before. Returns, per drone (`drones` of them), the offer chosen for it; drones for which
-/// every pair left is worth nothing get none.
+/// none is within [`SPACING_M`] of one chosen before. Returns, per drone (`drones` of them),
+/// the offer chosen for it; drones for which every pair left is worth nothing get none.
 pub fn assign_views(
     offers: &[Offer],
     targets: usize,
