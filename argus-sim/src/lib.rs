@@ -12,7 +12,8 @@
 //! - [`path`]: the climb-over paths through the scene and their lengths;
 //! - [`route()`]: a fixed fleet's routes over a plan's cameras (`argus-mtsp`, legs priced as
 //!   the drones fly them), in battery-sized sorties when one battery is not enough;
-//! - [`setpoint`]: braking into corners and goals, separation between flying drones;
+//! - [`pace`]: how a setpoint moves on, braking into corners and goals and waiting for a
+//!   drone that lags it; [`setpoint`]: separation between flying drones;
 //! - [`simulate()`]: the physics loop at 240 Hz in a rapier3d world, collisions, captures,
 //!   energy, what the fleet covers over time ([`SimReport`], its [`Event`]s by [`EventKind`]);
 //! - [`surveil()`] and [`surveil`](mod@surveil): moving targets — replanning on the scene
@@ -63,6 +64,7 @@ pub mod export;
 mod fleet;
 pub mod mission;
 mod options;
+pub mod pace;
 pub mod path;
 pub mod predict;
 pub mod refine;

@@ -21,7 +21,7 @@
 //! assert!(routing.makespan_s() > 0.0);
 //! ```
 
-use crate::setpoint::{BRAKE_MPS2, LANDING_MPS};
+use crate::pace::{BRAKE_MPS2, LANDING_MPS};
 use argus_core::file::{Plan, Route};
 use argus_core::model::Fleet;
 use argus_core::Scenario;

@@ -1,8 +1,8 @@
 //! What a watching drone holds: a configuration ([`Offer`]) and, once sent there, the targets
 //! it keeps in view as they move ([`Watch`]).
 
+use crate::pace::BRAKE_MPS2;
 use crate::path::{clear_beside, CLEARANCE_M};
-use crate::setpoint::BRAKE_MPS2;
 use argus_core::geometry::normalize_signed;
 use argus_core::Scenario;
 use glam::{DVec2, DVec3};

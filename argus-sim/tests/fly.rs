@@ -188,7 +188,7 @@ fn a_fleet_flown_faster_than_the_default_speed_limit_keeps_off_the_buildings() {
     assert!(r.completed, "all landed within {} s", r.duration_s);
     assert_eq!(r.captures.len(), plan.cameras.len());
     // Each leg's setpoint leaves at 8 m/s while the drone is still; it slows for a drone
-    // that falls behind (`setpoint::paced`), which kept them within 5.2 m of it (8.0 m when
+    // that falls behind (`pace::paced`), which kept them within 5.2 m of it (8.0 m when
     // it went on at cruise speed).
     let (_, worst) = r.tracking_error_m();
     assert!(worst < 6.0, "{worst} m behind the setpoint");
