@@ -30,9 +30,10 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that: to the first such place
-/// whose way is [`crate::path::clear`] and passes no flying drone nearer than
-/// [`SEPARATION_M`] or than it is now (it does not cross the one it gives way to), and that
-/// conflicts with no other (a drone squeezed between two is not pushed from one into the
+/// whose way is [`crate::path::clear`], as is the way from there back to the setpoint its
+/// task set (where it goes once released, however far it has been pushed), that passes no
+/// flying drone nearer than [`SEPARATION_M`] or than it is now (it does not cross the one it
+/// gives way to), and that conflicts with no other (a drone squeezed between two is not pushed from one into the
 /// other); else upwards, unless one it conflicts with is above it at all (rising, it would
 /// fly into one coming down onto it, or into one a little above it): then downwards where
 /// that is clear of the scene and [`CLEARANCE_M`] above the tallest target that moves (a
@@ -163,12 +164,17 @@ pub(crate) fn separate(
         if conflicts.is_empty() {
             continue;
         }
-        // A place is free when its way is clear of the scene, and passes no flying drone at
-        // its altitude nearer than SEPARATION_M or than that drone is now (it does not cross
-        // the one it gives way to), and it conflicts with none but the one it steps aside from.
+        // A place is free when its way is clear of the scene, and so is its way back to the
+        // setpoint its task set (a drone pushed along by another for many seconds drifts
+        // metres from its way, and goes straight back once released), and the way passes no
+        // flying drone at its altitude nearer than SEPARATION_M or than that drone is now (it
+        // does not cross the one it gives way to), and it conflicts with none but the one it
+        // steps aside from.
+        let task = setpoints[k].position.truncate();
         let free = |p: DVec3, from: usize| {
             let way = Segment::new(here.truncate(), p.truncate());
             crate::path::clear(now, here.truncate(), p.truncate(), here.z)
+                && crate::path::clear(now, p.truncate(), task, here.z)
                 && (0..setpoints.len()).filter_map(others).all(|there| {
                     let gap = point_segment_distance(there.truncate(), &way);
                     let now_m = here.truncate().distance(there.truncate());
@@ -560,6 +566,36 @@ mod tests {
             gap >= 1.0 - 1e-9 || to.z >= 4.0 + SEPARATION_M,
             "{to}: {gap} m from d0"
         );
+    }
+
+    #[test]
+    fn a_drone_giving_way_does_not_step_where_a_wall_stands_between_it_and_its_way() {
+        // d1 hovers 1 m east of d0; its task's setpoint lies north-east beyond the top end of
+        // a wall. Stepping east, away from d0, is clear, but the way back from there passes
+        // the wall's end nearer than CLEARANCE_M; the other places cross d0. It rises instead.
+        let mut wall = open_ground();
+        wall.obstacles.push(argus_core::Obstacle {
+            id: "wall".into(),
+            points: vec![glam::DVec2::new(2.5, -2.0), glam::DVec2::new(2.5, 1.0)],
+            closed: false,
+            height: Some(10.0),
+        });
+        let d1 = DVec3::new(1.0, 0.0, 4.0);
+        let task = Setpoint {
+            position: DVec3::new(4.0, 3.0, 4.0),
+            ..at(0.0, 0.0)
+        };
+        let motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO)),
+            Some((d1, DVec3::ZERO)),
+        ];
+        let mut setpoints = [at(0.0, 0.0), task];
+        apart_in(&wall, &mut setpoints, &motion);
+        assert_eq!(setpoints[1].position, d1 + DVec3::Z * SEPARATION_M);
+        // Without the wall it steps east.
+        let mut setpoints = [at(0.0, 0.0), task];
+        apart_in(&open_ground(), &mut setpoints, &motion);
+        assert_eq!(setpoints[1].position, DVec3::new(SEPARATION_M, 0.0, 4.0));
     }
 
     /// Where [`cornered`] has d0 and d1.
