@@ -31,11 +31,12 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that: to the first such place
 /// whose way is [`crate::path::clear`], as is the way from there back to the setpoint its
-/// task set (where it goes once released, however far it has been pushed), that passes no
-/// flying drone nearer than [`SEPARATION_M`] or than it is now (it does not cross the one it
-/// gives way to), and that conflicts with no other (a drone squeezed between two is not pushed from one into the
-/// other); else upwards, unless one it conflicts with is above it at all (rising, it would
-/// fly into one coming down onto it, or into one a little above it): then downwards where
+/// task set (where it goes once released, however far it has been pushed), whose way passes
+/// no flying drone nearer than [`SEPARATION_M`] or than it is now (it does not cross the one
+/// it gives way to), and that conflicts with no other (a drone squeezed between two is not
+/// pushed from one into the other); else upwards, unless one it conflicts with is above it
+/// at all (rising, it would fly into one coming down onto it, or into one a little above
+/// it): then downwards where
 /// that is clear of the scene and [`CLEARANCE_M`] above the tallest target that moves (a
 /// walker walks in under a drone that sank where the ground was clear), else it holds the
 /// point where it began to (`held`, as a braking drone does: a setpoint at wherever its
