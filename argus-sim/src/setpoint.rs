@@ -36,9 +36,9 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// it gives way to), and that conflicts with no other (a drone squeezed between two is not
 /// pushed from one into the other); else upwards, unless one it conflicts with is above it
 /// at all (rising, it would fly into one coming down onto it, or into one a little above
-/// it): then downwards where
-/// that is clear of the scene and [`CLEARANCE_M`] above the tallest target that moves (a
-/// walker walks in under a drone that sank where the ground was clear), else it holds the
+/// it): then downwards where that is clear of the scene and [`CLEARANCE_M`] above the
+/// tallest target that moves (a walker walks in under a drone that sank where the ground was
+/// clear), else it holds the
 /// point where it began to (`held`, as a braking drone does: a setpoint at wherever its
 /// estimate says it is follows the fleet's common error as that wanders while the others'
 /// stay put). It is held there, while each drone of the lower index it conflicts with brakes
