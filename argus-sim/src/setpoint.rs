@@ -15,6 +15,10 @@ pub const SEPARATION_M: f64 = 1.2;
 /// How far ahead drones' positions are extrapolated to find conflicts, s.
 pub const LOOKAHEAD_S: f64 = 0.5;
 
+/// A drone giving way to one that stands in its way goes round it, heading for the point
+/// this far on around it at each step, degrees.
+pub const AROUND_DEG: f64 = 45.0;
+
 /// Of two drones in conflict, the one keeping its way brakes while it closes on the other
 /// faster than this, m/s.
 pub const CLOSING_MPS: f64 = 0.5;
@@ -29,7 +33,9 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// drones conflict — their positions extrapolated
 /// [`LOOKAHEAD_S`] ahead, or their setpoints, closer than [`SEPARATION_M`] horizontally and
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
-/// from one it conflicts with, away from it or along a turn of that: to the first such place
+/// from one it conflicts with, away from it or along a turn of that (round it, [`AROUND_DEG`]
+/// on and out, where its way to its task's setpoint leads past it; that one then brakes
+/// while it goes round): to the first such place
 /// whose way is [`crate::path::clear`], as is the way from there back to the setpoint its
 /// task set (where it goes once released, however far it has been pushed), whose way passes
 /// no flying drone nearer than [`SEPARATION_M`] or than it is now (it does not cross the one
@@ -190,15 +196,34 @@ pub(crate) fn separate(
             let there = positions[j].expect("a conflict is with a flying drone");
             let away = here.truncate() - there.truncate();
             let dir = away.try_normalize().unwrap_or(glam::DVec2::X);
-            [0.0, 90.0, -90.0, 180.0]
-                .iter()
-                .map(|deg: &f64| {
-                    (there.truncate()
-                        + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * separation)
-                        .extend(here.z)
-                })
-                .find(|&p| free(p, j))
+            let at = |deg: f64, radius: f64| {
+                (there.truncate() + glam::DVec2::from_angle(deg.to_radians()).rotate(dir) * radius)
+                    .extend(here.z)
+            };
+            let back = [0.0, 90.0, -90.0, 180.0].map(|deg| at(deg, separation));
+            // Where its way to its task's setpoint leads past the other, and that setpoint is
+            // clear of it, it goes round it instead of backing away (backing away from one that
+            // followed its walkers towards it, d26 was pushed 10.5 m off its leg on the seed-48
+            // plaza): it heads for the point AROUND_DEG on around the other, on its way's side
+            // first, and SEPARATION_M out along the line from it (so that its way there moves
+            // away from the other, passing it no nearer than it is now); the other waits.
+            let way = Segment::new(here.truncate(), task);
+            let past = (task - here.truncate()).dot(-away) > 0.0
+                && point_segment_distance(there.truncate(), &way) < separation
+                && task.distance(there.truncate()) >= separation;
+            let side = if dir.perp_dot(task - there.truncate()) < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            let radius = separation / AROUND_DEG.to_radians().cos();
+            let around = [side * AROUND_DEG, -side * AROUND_DEG].map(|deg| at(deg, radius));
+            let around = around.into_iter().filter(|_| past).map(|p| (p, Some(j)));
+            around
+                .chain(back.into_iter().map(|p| (p, None)))
+                .find(|&(p, _)| free(p, j))
         });
+        let (place, round) = (place.map(|(p, _)| p), place.and_then(|(_, j)| j));
         // With no place beside it free, it rises; but not into one it gives way to that is
         // above it at all (which may be coming down onto it; one within the estimates'
         // vertical error above it and 0.9 m away across, d17 rose into d7 at 43.1 s on the
@@ -250,7 +275,10 @@ pub(crate) fn separate(
                     setpoints[j].position = lifted;
                     setpoints[j].velocity = DVec3::ZERO;
                     aside[j] = true;
-                } else if holds || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS {
+                } else if holds
+                    || round == Some(j)
+                    || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS
+                {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -597,6 +625,44 @@ mod tests {
         let mut setpoints = [at(0.0, 0.0), task];
         apart_in(&open_ground(), &mut setpoints, &motion);
         assert_eq!(setpoints[1].position, DVec3::new(SEPARATION_M, 0.0, 4.0));
+    }
+
+    #[test]
+    fn a_drone_whose_way_leads_past_the_one_it_gives_way_to_goes_round_it() {
+        // The seed-48 plaza (30 drones every 5 s at σ 0.5 m in wind, 75 m across): d19 follows
+        // its walkers east at 0.45 m/s, slower than CLOSING_MPS, onto d26, whose leg runs west
+        // past it. Backing away, d26 was pushed east 10.5 m off its leg. Flown here step by
+        // step (each drone tracks its setpoint at up to 2 m/s and 4 m/s²), d1 goes round d0
+        // while d0 waits, never nearer it than 0.85 m (the two drones' bodies are 0.6 m
+        // across; backing away, it came to 0.97 m) nor farther from its way's end than
+        // SEPARATION_M more than it starts, and is there when d0 has passed.
+        let end = DVec3::new(-3.0, 0.0, 4.0);
+        let mut motion = [
+            Some((DVec3::new(0.0, 0.0, 4.0), DVec3::new(0.45, 0.0, 0.0))),
+            Some((DVec3::new(1.5, 0.0, 4.0), DVec3::ZERO)),
+        ];
+        let (dt, mut nearest, mut farthest) = (0.05, f64::INFINITY, 0.0_f64);
+        for step in 0..400 {
+            let t = f64::from(step) * dt;
+            let mut setpoints = [at(0.45 * t, 0.45), at(end.x, 0.0)];
+            apart(&mut setpoints, &motion);
+            for (m, sp) in motion.iter_mut().zip(&setpoints) {
+                let (p, v) = m.expect("flying");
+                let a = (4.0 * (sp.position - p) + 4.0 * (sp.velocity - v)).clamp_length_max(4.0);
+                let v = (v + a * dt).clamp_length_max(2.0);
+                *m = Some((p + v * dt, v));
+            }
+            let (p0, p1) = (motion[0].unwrap().0, motion[1].unwrap().0);
+            nearest = nearest.min(p0.distance(p1));
+            farthest = farthest.max(p1.distance(end));
+        }
+        assert!(nearest >= 0.85, "{nearest} m from d0");
+        assert!(
+            farthest <= 4.5 + SEPARATION_M,
+            "{farthest} m from its way's end"
+        );
+        let p1 = motion[1].unwrap().0;
+        assert!(p1.distance(end) < 1e-6, "d1 at {p1}");
     }
 
     /// Where [`cornered`] has d0 and d1.
