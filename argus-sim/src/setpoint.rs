@@ -35,7 +35,7 @@ pub const CLOSING_MPS: f64 = 0.5;
 /// vertically — the drone of the higher index is sent aside horizontally to [`SEPARATION_M`]
 /// from one it conflicts with, away from it or along a turn of that (round it, [`AROUND_DEG`]
 /// on and out, where its way to its task's setpoint leads past it; that one then brakes
-/// while it goes round): to the first such place
+/// while it closes on it at all as it goes round): to the first such place
 /// whose way is [`crate::path::clear`], as is the way from there back to the setpoint its
 /// task set (where it goes once released, however far it has been pushed), whose way passes
 /// no flying drone nearer than [`SEPARATION_M`] or than it is now (it does not cross the one
@@ -206,7 +206,8 @@ pub(crate) fn separate(
             // followed its walkers towards it, d26 was pushed 10.5 m off its leg on the seed-48
             // plaza): it heads for the point AROUND_DEG on around the other, on its way's side
             // first, and SEPARATION_M out along the line from it (so that its way there moves
-            // away from the other, passing it no nearer than it is now); the other waits.
+            // away from the other, passing it no nearer than it is now); the other brakes while
+            // it closes on it at all, and moves on where it moves off.
             let way = Segment::new(here.truncate(), task);
             let past = (task - here.truncate()).dot(-away) > 0.0
                 && point_segment_distance(there.truncate(), &way) < separation
@@ -265,7 +266,11 @@ pub(crate) fn separate(
         // it rises clear instead: stopped, they could hold each other for good, and one
         // lifted for a setpoint its transit puts back beside the holder each step would climb
         // on and on. One already stepping aside from a third keeps going there: its way
-        // passes none nearer than they are.
+        // passes none nearer than they are. The one it goes round brakes while it closes on
+        // it at all (closing slower than CLOSING_MPS, it came within 0.72 m in the test
+        // below); moving off, it goes on (braked then too, the seed-25 plaza's 30 drones
+        // spent 41 % of their time in transit, against 29 %).
+        let closing_limit = |j: usize| if round == Some(j) { 0.0 } else { CLOSING_MPS };
         let others: Vec<usize> = conflicts.iter().copied().filter(|&j| !aside[j]).collect();
         for j in others {
             if let (Some((pj, vj)), Some((pk, _))) = (motion[j], motion[k]) {
@@ -275,10 +280,7 @@ pub(crate) fn separate(
                     setpoints[j].position = lifted;
                     setpoints[j].velocity = DVec3::ZERO;
                     aside[j] = true;
-                } else if holds
-                    || round == Some(j)
-                    || vj.dot((pk - pj).normalize_or_zero()) > CLOSING_MPS
-                {
+                } else if holds || vj.dot((pk - pj).normalize_or_zero()) > closing_limit(j) {
                     brake(&mut setpoints[j], j, pj, &mut braked);
                 }
             }
@@ -663,6 +665,35 @@ mod tests {
         );
         let p1 = motion[1].unwrap().0;
         assert!(p1.distance(end) < 1e-6, "d1 at {p1}");
+    }
+
+    #[test]
+    fn the_one_gone_round_brakes_while_it_closes_and_moves_on_where_it_moves_off() {
+        // d1's way west leads past d0, 1 m west of it: d1 goes round. d0, coming east at
+        // 0.3 m/s (slower than CLOSING_MPS), brakes where it is; going north at the same
+        // speed, it keeps its setpoint.
+        let ahead = DVec3::new(0.0, 0.0, 4.0);
+        for (velocity, brakes) in [(DVec3::X * 0.3, true), (DVec3::Y * 0.3, false)] {
+            let task = Setpoint {
+                position: ahead + velocity,
+                velocity,
+                yaw: 0.0,
+            };
+            let mut setpoints = [task, at(-3.0, 0.0)];
+            let motion = [
+                Some((ahead, velocity)),
+                Some((DVec3::new(1.0, 0.0, 4.0), DVec3::ZERO)),
+            ];
+            apart(&mut setpoints, &motion);
+            let round = setpoints[1].position;
+            assert!(round.y.abs() > 0.5, "d1 sent to {round}, not round d0");
+            let kept = setpoints[0].position == task.position;
+            assert_eq!(
+                kept, !brakes,
+                "d0 moving at {velocity}: setpoint {}",
+                setpoints[0].position
+            );
+        }
     }
 
     /// Where [`cornered`] has d0 and d1.
