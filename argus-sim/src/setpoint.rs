@@ -207,7 +207,7 @@ pub(crate) fn separate(
             // plaza): it heads for the point AROUND_DEG on around the other, on its way's side
             // first, and SEPARATION_M out along the line from it (so that its way there moves
             // away from the other, passing it no nearer than it is now); the other brakes while
-            // it closes on it at all, and moves on where it moves off.
+            // it closes on it (below).
             let way = Segment::new(here.truncate(), task);
             let past = (task - here.truncate()).dot(-away) > 0.0
                 && point_segment_distance(there.truncate(), &way) < separation
@@ -672,16 +672,16 @@ mod tests {
         // d1's way west leads past d0, 1 m west of it: d1 goes round. d0, coming east at
         // 0.3 m/s (slower than CLOSING_MPS), brakes where it is; going north at the same
         // speed, it keeps its setpoint.
-        let ahead = DVec3::new(0.0, 0.0, 4.0);
+        let d0 = DVec3::new(0.0, 0.0, 4.0);
         for (velocity, brakes) in [(DVec3::X * 0.3, true), (DVec3::Y * 0.3, false)] {
             let task = Setpoint {
-                position: ahead + velocity,
+                position: d0 + velocity,
                 velocity,
                 yaw: 0.0,
             };
             let mut setpoints = [task, at(-3.0, 0.0)];
             let motion = [
-                Some((ahead, velocity)),
+                Some((d0, velocity)),
                 Some((DVec3::new(1.0, 0.0, 4.0), DVec3::ZERO)),
             ];
             apart(&mut setpoints, &motion);
