@@ -18,12 +18,18 @@ use argus_core::Scenario;
 use glam::DVec3;
 use std::collections::BTreeSet;
 
+/// A drone in transit slower than this at a replan, m/s, has stalled (held up by the others)
+/// and may be re-tasked; a faster one keeps going.
+pub(crate) const STALLED_MPS: f64 = 0.5;
+
 /// The drones' task lists and phases, for re-routing when one fails and handing over at a
 /// replan.
 pub(crate) struct Fleet<'a> {
     pub(crate) tasks: &'a mut [Vec<Task>],
     pub(crate) phase: &'a mut [Phase],
     pub(crate) setpoints: &'a [Setpoint],
+    /// Each drone's speed now, m/s.
+    pub(crate) speeds: &'a [f64],
 }
 
 impl Fleet<'_> {
@@ -171,7 +177,8 @@ impl Fleet<'_> {
     /// At time `t`, send the drones still in the run to configurations for the targets where
     /// `now` has them (the scene predicted for time `ahead_t`): at most one each, paired among
     /// the replan's configurations `sets` and the drones' commitments for the coverage they
-    /// deliver ([`assign_views_bounded`], each move priced as flown). Logs the replan and
+    /// deliver ([`assign_views_bounded`], each move priced as flown); a drone in transit
+    /// keeps its way unless it has stalled on it ([`STALLED_MPS`]). Logs the replan and
     /// every handover, a target whose drone changes.
     pub(crate) fn hand_over(
         &mut self,
@@ -211,9 +218,11 @@ impl Fleet<'_> {
             });
         }
         // A drone on its way along a climb-over path keeps going: re-tasked at speed beside
-        // a roof or a wall it could not stop on its new way in time.
+        // a roof or a wall it could not stop on its new way in time. One that has come
+        // (nearly) to a stop on the way, held up by the others, may be re-tasked: its way's
+        // end may be where another's watch has come to, and it would wait there for good.
         let in_transit: Vec<bool> = (0..n)
-            .map(|k| in_transit(&self.phase[k], &self.tasks[k]))
+            .map(|k| in_transit(&self.phase[k], &self.tasks[k]) && self.speeds[k] >= STALLED_MPS)
             .collect();
         let speed = o.speed_mps;
         let clearance = Watch::clearance_for(speed) + error;

@@ -295,6 +295,13 @@ impl<'a> Run<'a> {
         self.tasks.len()
     }
 
+    /// Each drone's speed now, m/s.
+    fn speeds(&self) -> Vec<f64> {
+        (0..self.drones())
+            .map(|k| self.world.drone(k).linvel().length())
+            .collect()
+    }
+
     /// Remove the drones whose failure time has come; the others take over their work.
     fn fail_drones(&mut self, t: f64, mode: &mut Mode<'_>) -> Result<(), MissionError> {
         for &(k, at) in &self.o.failures {
@@ -305,10 +312,12 @@ impl<'a> Run<'a> {
             self.world.remove(k);
             match mode {
                 Mode::Routes(plan) => {
+                    let speeds = self.speeds();
                     let mut fleet = Fleet {
                         tasks: &mut self.tasks,
                         phase: &mut self.phase,
                         setpoints: &self.setpoints,
+                        speeds: &speeds,
                     };
                     fleet.fail(k, t, self.scenario, plan, self.o, &mut self.report)?;
                 }
@@ -368,10 +377,12 @@ impl<'a> Run<'a> {
                 t,
                 message: e.to_string(),
             })?;
+            let speeds = self.speeds();
             let mut fleet = Fleet {
                 tasks: &mut self.tasks,
                 phase: &mut self.phase,
                 setpoints: &self.setpoints,
+                speeds: &speeds,
             };
             fleet.hand_over(t, &ahead, t + LEAD_S, &sets, self.o, &mut self.report)?;
             if let Some(r) = self.report.replans.last_mut() {

@@ -253,6 +253,23 @@ fn walking_plaza_replanned(
     replan_s: f64,
     until_s: f64,
 ) -> Vec<String> {
+    defects(&walking_plaza_watched(
+        seed,
+        environment,
+        drones,
+        replan_s,
+        until_s,
+    ))
+}
+
+/// The report of [`walking_plaza_replanned`]'s run.
+fn walking_plaza_watched(
+    seed: u64,
+    environment: argus_sim::Environment,
+    drones: usize,
+    replan_s: f64,
+    until_s: f64,
+) -> SimReport {
     let f = argus_3d::generate::plaza(&argus_3d::generate::PlazaOptions {
         seed,
         walk_mps: Some(0.8),
@@ -264,7 +281,7 @@ fn walking_plaza_replanned(
         duration_s: 2.0 * until_s,
         ..SimOptions::for_fleet(s.fleet.as_ref().unwrap(), environment)
     };
-    defects(&watch(&s, drones, replan_s, until_s, &o))
+    watch(&s, drones, replan_s, until_s, &o)
 }
 
 /// The events of `r` that are defects: collisions and airspace breaches.
@@ -369,6 +386,19 @@ fn a_drone_with_nowhere_to_step_aside_keeps_off_one_coming_down_onto_it() {
     // (`setpoint::tests` has the rule).
     let defects = walking_plaza_in(17, windy(0.5, [6.0, 2.0, 2.0]), 20, 40.0);
     assert!(defects.is_empty(), "{defects:?}");
+}
+
+#[test]
+fn on_a_gnss_estimate_a_drone_held_up_on_its_way_is_sent_elsewhere() {
+    // The walking plaza of seed 6, twenty drones replanning every 2 s on an estimate off by
+    // σ = 0.5 m: d8's way ended 0.6 m from where d3's watch had come to. With no free place
+    // to give way in, d8 held there from 10 s to 80 s, d3 hung braked above it and d7
+    // waited aside until 116.5 s: a drone in transit was never re-tasked. One that has
+    // stalled on its way now is, and every drone is there by 60 s.
+    let r = walking_plaza_watched(6, windy(0.5, [0.0; 3]), 20, 2.0, 120.0);
+    assert!(r.safe(), "{:?}", defects(&r));
+    let settled = r.settled_at().expect("every drone arrives");
+    assert!(settled <= 60.0, "{settled}");
 }
 
 #[test]
