@@ -295,10 +295,13 @@ impl<'a> Run<'a> {
         self.tasks.len()
     }
 
-    /// Each drone's speed now, m/s.
+    /// Each drone's speed now, m/s (0 for a failed one, whose body is gone).
     fn speeds(&self) -> Vec<f64> {
         (0..self.drones())
-            .map(|k| self.world.drone(k).linvel().length())
+            .map(|k| match self.phase[k] {
+                Phase::Failed => 0.0,
+                _ => self.world.drone(k).linvel().length(),
+            })
             .collect()
     }
 
@@ -309,10 +312,10 @@ impl<'a> Run<'a> {
             {
                 continue;
             }
+            let speeds = self.speeds();
             self.world.remove(k);
             match mode {
                 Mode::Routes(plan) => {
-                    let speeds = self.speeds();
                     let mut fleet = Fleet {
                         tasks: &mut self.tasks,
                         phase: &mut self.phase,
