@@ -15,17 +15,33 @@ use argus_core::Scenario;
 use glam::DVec3;
 
 /// A drone has arrived at a point when it is this close to it, m (and slower than
-/// [`STILL_MPS`]).
+/// [`STILL_MPS`]); on a GNSS estimate, farther ([`arrival`]).
 const ARRIVED_M: f64 = 0.05;
 
-/// A drone is still when slower than this, m/s.
+/// A drone is still when slower than this, m/s; on a GNSS estimate, faster ([`arrival`]).
 const STILL_MPS: f64 = 0.1;
+
+/// How long a drone on a GNSS estimate takes to come to a point, s: its arrival is told no
+/// finer than its estimate wanders in this long ([`arrival`]).
+const SETTLE_S: f64 = 1.0;
+
+/// Within what distance, m, and below what speed, m/s, a drone flying on `o`'s estimate has
+/// come to a point: [`ARRIVED_M`] and [`STILL_MPS`], each widened by how far the estimate
+/// wanders in [`SETTLE_S`] ([`crate::Environment::wander_m`]). The controller holds the
+/// estimate on the setpoint, so the drone moves with the estimate's wander: at σ 1 m it is
+/// about 0.27 m in a second, and a drone held to 5 cm and 0.1 m/s waits for a lull in it
+/// (5.4 s a viewpoint on open ground, `tests/fly.rs`).
+fn arrival(o: &SimOptions) -> (f64, f64) {
+    let wander = o.environment.wander_m(SETTLE_S);
+    (ARRIVED_M + wander, STILL_MPS + wander / SETTLE_S)
+}
 
 /// A drone is turned to a camera's heading when within this of it, degrees.
 const ALIGNED_DEG: f64 = 1.0;
 
 /// A watching drone has arrived at its configuration when this close to where the watch
-/// wants it, m, and turned to within [`WATCH_ALIGNED_DEG`].
+/// wants it, m (widened on a GNSS estimate as [`arrival`] is), and turned to within
+/// [`WATCH_ALIGNED_DEG`].
 const WATCH_ARRIVED_M: f64 = 0.25;
 
 /// See [`WATCH_ARRIVED_M`], degrees.
@@ -247,8 +263,9 @@ pub(crate) fn advance(
                             };
                             return;
                         }
-                        let settled = state.position.distance(goal) < ARRIVED_M
-                            && state.velocity.length() < STILL_MPS;
+                        let (near, still) = arrival(o);
+                        let settled =
+                            state.position.distance(goal) < near && state.velocity.length() < still;
                         if !settled {
                             return;
                         }
@@ -264,10 +281,11 @@ pub(crate) fn advance(
                         let turn = normalize_signed(yaw - sp.yaw);
                         sp.yaw += turn.clamp(-o.yaw_rate * dt, o.yaw_rate * dt);
                         *tilt = *want;
+                        let (near, still) = arrival(o);
                         let aligned = normalize_signed(yaw_now - yaw).abs()
                             < ALIGNED_DEG.to_radians()
-                            && state.position.distance(sp.position) < ARRIVED_M
-                            && state.velocity.length() < STILL_MPS;
+                            && state.position.distance(sp.position) < near
+                            && state.velocity.length() < still;
                         if leg == 0 {
                             if !aligned {
                                 return;
@@ -337,7 +355,8 @@ pub(crate) fn advance(
                         if leg == 0
                             && normalize_signed(yaw_now - yaw).abs()
                                 < WATCH_ALIGNED_DEG.to_radians()
-                            && state.position.distance(want) < WATCH_ARRIVED_M
+                            && state.position.distance(want)
+                                < WATCH_ARRIVED_M + o.environment.wander_m(SETTLE_S)
                         {
                             event(
                                 report,

@@ -179,6 +179,24 @@ impl Environment {
         CLEARANCE_M + self.error_bound_m()
     }
 
+    /// How far a drone's position estimate wanders in `dt` seconds however still the drone
+    /// holds it: the RMS change of the GNSS error over `dt`, in 3D, m (0 with a perfect
+    /// estimate). The controller holds the estimate on the setpoint, so the drone moves with
+    /// the error's wander; whether it has come to a point can be told no finer than this.
+    ///
+    /// ```
+    /// use argus_sim::Environment;
+    /// assert_eq!(Environment::CALM.wander_m(1.0), 0.0);
+    /// let e = Environment::gnss(1.0);
+    /// // σ 1 m and 0.5 m vertically, a minute's correlation: 0.27 m in a second.
+    /// assert!((e.wander_m(1.0) - 0.273).abs() < 1e-3);
+    /// assert!(e.wander_m(60.0) > e.wander_m(1.0));
+    /// ```
+    pub fn wander_m(&self, dt: f64) -> f64 {
+        let sigma = (2.0 * self.gnss_sigma_m.powi(2) + self.gnss_vertical_sigma_m.powi(2)).sqrt();
+        sigma * (2.0 * (1.0 - (-dt / self.gnss_tau_s).exp())).sqrt()
+    }
+
     /// How far a drone's true position may be from its estimate, horizontally: [`GNSS_SIGMAS`]
     /// standard deviations of the GNSS error, m (0 with a perfect estimate).
     ///

@@ -193,3 +193,45 @@ fn a_fleet_flown_faster_than_the_default_speed_limit_keeps_off_the_buildings() {
     let (_, worst) = r.tracking_error_m();
     assert!(worst < 6.0, "{worst} m behind the setpoint");
 }
+
+/// A drone flying on a GNSS estimate takes its shots once it has come to its viewpoints as
+/// nearly as its estimate lets one tell, without waiting for a lull in the estimate's wander:
+/// on open ground (the ways the same whatever the error), the routes flown on a σ 1 m
+/// estimate take at most 1.5 s a viewpoint longer than on a perfect one (5.4 s when a
+/// drone was held to 5 cm and 0.1 m/s whatever its estimate).
+#[test]
+fn on_a_gnss_estimate_drones_do_not_wait_at_their_viewpoints_for_a_lull() {
+    let s = read_scenario(&dataset("plaza-3d.json")).unwrap();
+    let mut open = s.clone();
+    open.targets.truncate(12);
+    open.obstacles.clear();
+    let plan = with_routes(argus_3d::plan(&open, &Default::default()).unwrap(), 2);
+    let fly = |environment| {
+        let o = SimOptions {
+            speed_mps: 4.0,
+            depot: glam::DVec3::ZERO,
+            environment,
+            ..Default::default()
+        };
+        let r = simulate(&open, &plan, &o).unwrap();
+        assert!(
+            r.completed && r.safe(),
+            "{:?} {:?}",
+            r.collisions,
+            r.breaches
+        );
+        assert_eq!(r.viewpoints_visited().len(), plan.cameras.len());
+        r.duration_s
+    };
+    let calm = fly(argus_sim::Environment::CALM);
+    let noisy = fly(argus_sim::Environment {
+        seed: 3,
+        ..argus_sim::Environment::gnss(1.0)
+    });
+    let per_viewpoint = (noisy - calm) / plan.cameras.len() as f64;
+    eprintln!(
+        "{} viewpoints: {calm:.1} s on a perfect estimate, {noisy:.1} s at σ 1 m ({per_viewpoint:.2} s more a viewpoint)",
+        plan.cameras.len()
+    );
+    assert!(per_viewpoint < 1.5, "{per_viewpoint} s a viewpoint");
+}
