@@ -196,7 +196,8 @@ fn a_fleet_flown_faster_than_the_default_speed_limit_keeps_off_the_buildings() {
 
 /// A drone flying on a GNSS estimate takes its shots once it has come to its viewpoints as
 /// nearly as its estimate lets one tell, without waiting for a lull in the estimate's wander:
-/// on open ground (the ways the same whatever the error), the routes flown on a σ 1 m
+/// on open ground (no building to keep clear of, so the ways barely depend on the error:
+/// only the pads stand wider apart), the routes flown on a σ 1 m
 /// estimate take at most 1.5 s a viewpoint longer than on a perfect one (5.4 s when a
 /// drone was held to 5 cm and 0.1 m/s whatever its estimate).
 #[test]
