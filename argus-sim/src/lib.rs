@@ -84,7 +84,7 @@ pub use options::SimOptions;
 pub use report::{
     Capture, CoverageSample, Event, EventKind, Progress, Replan, Sample, SimReport, SortieFlown,
 };
-pub use route::{route, RouteError, Routing};
+pub use route::{route, route_in, RouteError, Routing};
 pub use simulate::{simulate, simulate_with_progress, surveil};
 pub use surveil::Surveillance;
 pub use vehicle::Vehicle;

@@ -181,7 +181,24 @@ pub fn layer_altitude(layer: (usize, usize), floor: f64) -> f64 {
 /// assert!((argus_sim::path::flight_length(&s, a, b) - (22.0 + 15.0 + 22.0)).abs() < 1e-9);
 /// ```
 pub fn flight_length(scenario: &Scenario, a: DVec3, b: DVec3) -> f64 {
-    path(scenario, a, b, (0, 1)).map_or(a.distance(b), |points| polyline_length(a, &points))
+    flight_length_within(scenario, a, b, CLEARANCE_M)
+}
+
+/// [`flight_length`] with its climbs `clearance_m` clear of the obstacles ([`path_within`]):
+/// the legs as a fleet flying on a GNSS estimate flies them
+/// ([`crate::Environment::clearance_m`]).
+///
+/// ```
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// use glam::DVec3;
+/// // Over building1 (24.212 m) 3 m clear: up to 28 m, 15 m across, down again.
+/// let (a, b) = (DVec3::new(50.0, 27.0, 4.0), DVec3::new(65.0, 27.0, 4.0));
+/// let length = argus_sim::path::flight_length_within(&s, a, b, 3.0);
+/// assert!((length - (24.0 + 15.0 + 24.0)).abs() < 1e-9);
+/// ```
+pub fn flight_length_within(scenario: &Scenario, a: DVec3, b: DVec3, clearance_m: f64) -> f64 {
+    path_within(scenario, a, b, (0, 1), clearance_m)
+        .map_or(a.distance(b), |points| polyline_length(a, &points))
 }
 
 /// The length of the polyline from `from` through `points`, m.

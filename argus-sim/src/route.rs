@@ -22,6 +22,7 @@
 //! ```
 
 use crate::pace::{BRAKE_MPS2, LANDING_MPS};
+use crate::Environment;
 use argus_core::file::{Plan, Route};
 use argus_core::model::Fleet;
 use argus_core::Scenario;
@@ -166,13 +167,40 @@ pub fn routing_options(seed: u64) -> SolveOptions {
 /// settling ([`stop_overhead_s`]) and each sortie's take-off and landing
 /// ([`sortie_overhead_s`]) as hovering. When one battery per drone (less the reserve) cannot hold the
 /// work, the drones fly sorties, each within a battery, `fleet.swap_s` apart
-/// ([`argus_mtsp::solve_sorties`]).
+/// ([`argus_mtsp::solve_sorties`]). The legs are priced as flown in the fleet's own
+/// environment ([`Environment::of`]; [`route_in`] for another).
 pub fn route(
     scenario: &Scenario,
     plan: &Plan,
     fleet: &Fleet,
     seed: u64,
 ) -> Result<Routing, RouteError> {
+    route_in(scenario, plan, fleet, &Environment::of(fleet), seed)
+}
+
+/// [`route`] for a fleet flying in `environment`: each leg priced as flown there, its climbs
+/// over the obstacles [`Environment::clearance_m`] clear of them (wider on a GNSS estimate,
+/// as the simulation and the exported missions fly them), so that the times, the energies
+/// and the sorties they are split into are what the drones spend.
+///
+/// ```
+/// use argus_sim::{route, route_in, Environment};
+/// let s = argus_core::file::read_scenario("../datasets/plaza-3d.json".as_ref()).unwrap();
+/// let plan = argus_3d::plan(&s, &Default::default()).unwrap();
+/// let fleet = argus_core::model::Fleet::with_drones(3);
+/// let calm = route(&s, &plan, &fleet, 1).unwrap();
+/// let gnss = route_in(&s, &plan, &fleet, &Environment::gnss(1.0), 1).unwrap();
+/// // Climbing 5 m clear of the roofs instead of 1 m takes longer.
+/// assert!(gnss.makespan_s() > calm.makespan_s());
+/// ```
+pub fn route_in(
+    scenario: &Scenario,
+    plan: &Plan,
+    fleet: &Fleet,
+    environment: &Environment,
+    seed: u64,
+) -> Result<Routing, RouteError> {
+    let clearance_m = environment.clearance_m();
     let objective: Objective = fleet.objective.parse()?;
     let points: Vec<DVec3> = std::iter::once(fleet.depot)
         .chain(
@@ -202,7 +230,7 @@ pub fn route(
         bounds: Default::default(),
         energy: EnergyModel::cruising(fleet.speed_mps),
         cost: Box::new(Matrix::from_fn(points.len(), |a, b| {
-            crate::path::flight_length(scenario, points[a], points[b])
+            crate::path::flight_length_within(scenario, points[a], points[b], clearance_m)
         })),
     };
     let options = routing_options(seed);

@@ -129,3 +129,53 @@ fn route_times_and_energies_are_what_the_flights_spend() {
         );
     }
 }
+
+/// On a GNSS estimate the drones climb over the buildings wider clear of them
+/// ([`Environment::clearance_m`]), and the routes are priced so ([`argus_sim::route_in`]): on
+/// plaza-3d at σ 1 m, one drone's flight lands within 10 % of its route's time and spends
+/// within 8 % of its energy (6.7 % and 4.4 %); priced at the calm clearance, the route's time
+/// is 21 % short of the flight.
+#[test]
+fn on_a_gnss_estimate_the_routes_are_priced_as_flown_there() {
+    let mut s = dataset("plaza-3d");
+    s.targets.truncate(12);
+    let fleet = argus_core::model::Fleet {
+        speed_mps: 4.0,
+        dwell_s: 1.0,
+        altitude: 2.0,
+        ..argus_core::model::Fleet::with_drones(1)
+    };
+    let environment = Environment {
+        seed: 2,
+        ..Environment::gnss(1.0)
+    };
+    let mut plan = argus_3d::plan(&s, &Default::default()).unwrap();
+    let routing = argus_sim::route_in(&s, &plan, &fleet, &environment, 1).unwrap();
+    plan.routes = routing.routes.clone();
+    let report = simulate(&s, &plan, &SimOptions::for_fleet(&fleet, environment)).unwrap();
+    assert!(report.completed && report.safe());
+    let route = &plan.routes[0];
+    let landed = report
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::Land)
+        .unwrap()
+        .t;
+    let (time, energy) = (
+        landed / route.time_s - 1.0,
+        report.energy_j[0] / route.energy_j - 1.0,
+    );
+    let calm = argus_sim::route(&s, &plan, &fleet, 1).unwrap();
+    eprintln!(
+        "{landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated ({:.1} s at the calm clearance)",
+        report.energy_j[0], route.time_s, route.energy_j, calm.makespan_s()
+    );
+    assert!(
+        time.abs() < 0.10 && energy.abs() < 0.08,
+        "{landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated",
+        report.energy_j[0],
+        route.time_s,
+        route.energy_j
+    );
+    assert!(calm.makespan_s() < 0.85 * landed, "{}", calm.makespan_s());
+}

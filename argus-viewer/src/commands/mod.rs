@@ -56,15 +56,17 @@ impl RecordArgs {
     }
 }
 
-/// Route `fleet` over `plan`'s cameras ([`argus_sim::route()`]) and store the routes in the
+/// Route `fleet`, flying in `environment`, over `plan`'s cameras ([`argus_sim::route_in`]) and store the routes in the
 /// plan.
 fn route_plan(
     scenario: &Scenario,
     plan: &mut Plan,
     fleet: &Fleet,
+    environment: &argus_sim::Environment,
     seed: u64,
 ) -> Result<argus_sim::Routing, CliError> {
-    let routing = argus_sim::route(scenario, plan, fleet, seed).map_err(CliError::input)?;
+    let routing =
+        argus_sim::route_in(scenario, plan, fleet, environment, seed).map_err(CliError::input)?;
     plan.routes = routing.routes.clone();
     Ok(routing)
 }

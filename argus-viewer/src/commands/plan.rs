@@ -193,7 +193,14 @@ pub fn plan(args: &PlanArgs) -> Result<Output, CliError> {
         if f.drones == 0 {
             return Err(CliError::input("--drones 0: at least one drone is needed"));
         }
-        fleet_summary = route_plan(&scenario, &mut plan, &f, args.seed)?.to_string();
+        fleet_summary = route_plan(
+            &scenario,
+            &mut plan,
+            &f,
+            &argus_sim::Environment::of(&f),
+            args.seed,
+        )?
+        .to_string();
     }
     let json = to_json(&plan);
     let drones = match (plan.stats.lower_bound, plan.stats.optimal) {

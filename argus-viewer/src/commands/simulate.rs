@@ -225,7 +225,7 @@ fn fly_routes(
             (planned.plan, None)
         }
     };
-    let routing = route_plan(scenario, &mut plan, fleet, args.seed)?;
+    let routing = route_plan(scenario, &mut plan, fleet, &options.environment, args.seed)?;
     let planned_ms = started.elapsed().as_secs_f64() * 1e3;
     let options = argus_sim::SimOptions {
         duration_s: args
