@@ -56,8 +56,8 @@ impl RecordArgs {
     }
 }
 
-/// Route `fleet`, flying in `environment`, over `plan`'s cameras ([`argus_sim::route_in`]) and store the routes in the
-/// plan.
+/// Route `fleet`, flying in `environment`, over `plan`'s cameras ([`argus_sim::route_in`]),
+/// and store the routes in the plan.
 fn route_plan(
     scenario: &Scenario,
     plan: &mut Plan,
