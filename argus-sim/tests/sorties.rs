@@ -99,6 +99,22 @@ fn three_batteries_every_camera_once_every_sortie_within_its_battery() {
     }
 }
 
+/// When the one drone of `report` landed, s, and how far its flight's time and energy are off
+/// `route`'s estimates, as fractions of them.
+fn off_estimate(report: &argus_sim::SimReport, route: &argus_core::file::Route) -> (f64, f64, f64) {
+    let landed = report
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::Land)
+        .unwrap()
+        .t;
+    (
+        landed,
+        landed / route.time_s - 1.0,
+        report.energy_j[0] / route.energy_j - 1.0,
+    )
+}
+
 #[test]
 fn route_times_and_energies_are_what_the_flights_spend() {
     for speed in [1.0, 2.0, 3.0, 4.0] {
@@ -110,16 +126,7 @@ fn route_times_and_energies_are_what_the_flights_spend() {
         let report = simulate(&s, &plan, &options(&s)).unwrap();
         assert!(report.completed);
         let route = &plan.routes[0];
-        let landed = report
-            .events
-            .iter()
-            .find(|e| e.kind == EventKind::Land)
-            .unwrap()
-            .t;
-        let (time, energy) = (
-            landed / route.time_s - 1.0,
-            report.energy_j[0] / route.energy_j - 1.0,
-        );
+        let (landed, time, energy) = off_estimate(&report, route);
         assert!(
             time.abs() < 0.05 && energy.abs() < 0.08,
             "{speed} m/s: {landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated",
@@ -155,16 +162,7 @@ fn on_a_gnss_estimate_the_routes_are_priced_as_flown_there() {
     let report = simulate(&s, &plan, &SimOptions::for_fleet(&fleet, environment)).unwrap();
     assert!(report.completed && report.safe());
     let route = &plan.routes[0];
-    let landed = report
-        .events
-        .iter()
-        .find(|e| e.kind == EventKind::Land)
-        .unwrap()
-        .t;
-    let (time, energy) = (
-        landed / route.time_s - 1.0,
-        report.energy_j[0] / route.energy_j - 1.0,
-    );
+    let (landed, time, energy) = off_estimate(&report, route);
     let calm = argus_sim::route(&s, &plan, &fleet, 1).unwrap();
     eprintln!(
         "{landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated ({:.1} s at the calm clearance)",
