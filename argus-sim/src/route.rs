@@ -1,6 +1,7 @@
 //! Routing a fixed fleet over a plan's cameras (paper §8.2): the cameras become the stops of a
 //! multiple travelling salesmen problem solved by `argus-mtsp`, each leg priced as the simulated
-//! drones fly it, climbing over what is in the way ([`crate::path::flight_length`]).
+//! drones fly it, climbing over what is in the way as clear of it as their environment has
+//! them climb ([`crate::path::flight_length_within`]).
 //!
 //! ```
 //! use argus_core::model::Fleet;

@@ -164,16 +164,14 @@ fn on_a_gnss_estimate_the_routes_are_priced_as_flown_there() {
     let route = &plan.routes[0];
     let (landed, time, energy) = off_estimate(&report, route);
     let calm = argus_sim::route(&s, &plan, &fleet, 1).unwrap();
-    eprintln!(
+    let summary = format!(
         "{landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated ({:.1} s at the calm clearance)",
-        report.energy_j[0], route.time_s, route.energy_j, calm.makespan_s()
-    );
-    assert!(
-        time.abs() < 0.10 && energy.abs() < 0.08,
-        "{landed:.1} s and {:.0} J simulated, {:.1} s and {:.0} J estimated",
         report.energy_j[0],
         route.time_s,
-        route.energy_j
+        route.energy_j,
+        calm.makespan_s()
     );
-    assert!(calm.makespan_s() < 0.85 * landed, "{}", calm.makespan_s());
+    eprintln!("{summary}");
+    assert!(time.abs() < 0.10 && energy.abs() < 0.08, "{summary}");
+    assert!(calm.makespan_s() < 0.85 * landed, "{summary}");
 }
